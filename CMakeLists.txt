@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(crater VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CRATER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CRATER_NATIVE "Tune for the build machine (-march=native)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Catch2 2.13 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  # No -ffast-math: results must be bit-identical across thread counts and reproducible.
+  add_compile_options(-O3)
+endif()
+if(CRATER_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(CRATER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(include/crater/version.hpp.in ${PROJECT_BINARY_DIR}/generated/crater/version.hpp @ONLY)
+
+# One library holds the solver and the study engine; the tests link it, the CLI is a thin layer.
+file(GLOB_RECURSE CRATER_SOURCES CONFIGURE_DEPENDS solver/*.cpp study/*.cpp)
+list(FILTER CRATER_SOURCES EXCLUDE REGEX ".*/study/cli/main\\.cpp$")
+add_library(crater_lib STATIC ${CRATER_SOURCES})
+target_include_directories(crater_lib PUBLIC include ${PROJECT_BINARY_DIR}/generated ${PROJECT_SOURCE_DIR})
+target_include_directories(crater_lib SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(crater_lib PUBLIC Eigen3::Eigen GSL::gsl nlohmann_json::nlohmann_json
+  MPI::MPI_CXX OpenMP::OpenMP_CXX CLI11::CLI11 ${HDF5_C_LIBRARIES} ${HDF5_LIBRARIES})
+target_compile_definitions(crater_lib PUBLIC ${HDF5_DEFINITIONS} EIGEN_NO_DEBUG)
+
+add_executable(crater study/cli/main.cpp)
+target_link_libraries(crater PRIVATE crater_lib)
+
+enable_testing()
+add_subdirectory(tests)
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// A scene: what to simulate. Loaded from designs/scenes/*.json, overridden by JSON pointer,
+// resolved into a self-contained document (materials inlined), then validated into SI structs.
+#pragma once
+#include <Eigen/Core>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "crater/json_pointer.hpp"
+#include "crater/shape.hpp"
+
+namespace crater {
+
+// Material constants in SI: shock Hugoniot (Us = c0 + s up), Grueneisen gamma, elastic-plastic.
+struct Material {
+  std::string name;
+  std::string source;
+  double density = 0;            // rho0, kg/m3
+  double bulk_sound_speed = 0;   // c0, m/s
+  double hugoniot_slope = 0;     // s
+  double gruneisen_gamma = 0;    // Gamma0
+  double shear_modulus = 0;      // G, Pa
+  double yield_stress = 0;       // Y0, Pa
+};
+
+struct Body {
+  std::string name;
+  int material = 0;              // index into Scene::materials
+  std::shared_ptr<const Shape> shape;
+  Eigen::Vector2d velocity{0, 0};  // m/s
+};
+
+// One entry of the scene's "effects" object; parameters are validated by the effect's own parser.
+struct EffectSpec {
+  std::string name;
+  nlohmann::json parameters;
+};
+
+struct Scene {
+  std::string name;
+  std::string description;
+  std::string file;                       // where it was read from (for messages)
+  double spacing = 0;                     // d, m
+  double h_over_d = 1.5;
+  double end_time = 0;                    // s
+  double courant = 0.3;
+  std::vector<double> snapshot_times;     // s, sorted, end time included
+  std::vector<Material> materials;
+  std::vector<Body> bodies;
+  std::vector<EffectSpec> effects;        // in pipeline order
+  double max_particles = 0;               // memory guard (0: computed from free memory)
+  nlohmann::json document;                // the fully resolved scene (after --set), self-contained
+  std::string hash;                       // hex digest of the canonical document
+
+  double smoothingLength() const { return h_over_d * spacing; }
+  bool hasEffect(const std::string& effect_name) const;
+};
+
+// Reads a scene file, applies overrides, inlines the referenced materials (from the scene's
+// "materials" object or the library named by "materials_file", relative to the scene file,
+// default ../materials.json) and returns the self-contained document. Throws InputError.
+nlohmann::json resolveSceneDocument(const std::filesystem::path& scene_file,
+                                    const std::vector<Override>& overrides = {});
+// The same for a document already in memory (the study engine); `base_dir` resolves materials_file.
+nlohmann::json resolveSceneDocument(nlohmann::json document, const std::filesystem::path& base_dir,
+                                    const std::vector<Override>& overrides, const std::string& file);
+
+// Validates a resolved document into a Scene (SI). Throws InputError naming file and JSON path.
+Scene parseScene(const nlohmann::json& resolved_document, const std::string& file);
+
+// resolveSceneDocument + parseScene.
+Scene loadScene(const std::filesystem::path& scene_file, const std::vector<Override>& overrides = {});
+
+// Stable digest (hex) of a JSON document: the dump with sorted keys hashed with FNV-1a 64.
+std::string jsonHash(const nlohmann::json& document);
+
+}  // namespace crater

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// One-at-a-time local sensitivity (the paper's method): SI, EI, PC around each base point.
+// Formulas: physics.md section 2 (the paper's misprints corrected).
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crater/study/design.hpp"
+#include "crater/study/records.hpp"
+
+namespace crater::study {
+
+struct OatParameter {
+  std::string name;
+  std::string label;    // the paper's V, W
+  std::string pointer;  // JSON pointer to a number in the run document
+  std::string description;
+};
+
+// How [PL, PH] maps to a variance: the range is `range_sigmas` standard deviations.
+struct VarianceMapping {
+  double range_sigmas = 3.3;       // the paper's rounding of 2 x 1.645
+  std::vector<double> percentiles; // set when derived from {"from_percentiles": [lo, hi]}
+};
+
+// z(hi) - z(lo) for the standard normal quantile z (GSL): [5, 95] -> 3.2897.
+double rangeSigmasFromPercentiles(double low_percent, double high_percent);
+
+// Var[P] = ((PH - PL) / range_sigmas)^2 (physics.md section 2, input variance).
+double inputVariance(double low_value, double high_value, double range_sigmas);
+
+// The local index of one output with respect to one parameter.
+struct LocalIndex {
+  double P0 = 0, PL = 0, PH = 0;
+  std::optional<double> QL, QH;
+  std::optional<double> slope_low, slope_high;  // (Q0-QL)/(P0-PL), (QH-Q0)/(PH-P0)
+  std::optional<double> SI, EI, nonlinearity;   // nonlinearity = slope_high / slope_low
+  std::optional<double> PC;                     // per cent, set by percentageContributions
+  std::vector<std::string> flags;               // "degraded", "sign_change"
+  std::map<std::string, std::string> reasons;   // field -> why it is null or degraded
+};
+
+// SI, EI, slopes and non-linearity from Q0, QL, QH (physics.md section 2: SI with the corrected
+// second denominator P0 - PH; EI = SI P0 / Q0). A missing side gives the one-sided slope, flagged
+// "degraded"; impossible cases (both sides missing, P0 = 0, Q0 = 0) are null with a reason.
+LocalIndex localIndex(const Observation& q0, const Observation& ql, const Observation& qh, double p0,
+                      double pl, double ph);
+
+// PC_i = SI_i^2 Var_i / sum_j SI_j^2 Var_j x 100 (physics.md section 2, dQ/dP_i approximated by SI_i).
+// Fills indices[i].PC; all null (with a reason) when any SI is null or the sum is zero.
+// `names` (optional, same order) name the parameters in the reasons.
+void percentageContributions(std::vector<LocalIndex>& indices, const std::vector<double>& variances,
+                             const std::vector<std::string>& names = {});
+
+class OatMethod final : public Method {
+ public:
+  std::vector<OatParameter> parameters;
+  double relative_step = 0.05;  // delta: PL = (1 - delta) P0, PH = (1 + delta) P0
+  VarianceMapping variance;
+
+  static std::shared_ptr<const Method> parse(ObjectReader& reader);
+
+  std::string kind() const override { return "oat"; }
+  nlohmann::json describe() const override;
+  void expand(const Design& design, Plan& plan) const override;
+  nlohmann::json analyse(const Design& design, const Plan& plan, const RunRecords& records) const override;
+  std::string formatTables(const nlohmann::json& report) const override;
+};
+
+}  // namespace crater::study

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// The contract every selectable physics module fulfils. The scene's effects are turned once, at
+// start, into an ordered list of these; virtual calls happen once per effect per step, never per
+// particle or pair. Pair terms (viscosity, artificial stress, XSPH, the velocity gradient) are
+// switched on in PairSettings and compiled into the fused pair kernel.
+#pragma once
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "solver/particles/particle_store.hpp"
+
+namespace crater {
+
+struct PairSettings {
+  bool velocity_gradient = false;  // strength needs grad v
+  bool viscosity = false;          // Monaghan artificial viscosity
+  double alpha = 0, beta = 0, eta2 = 0;
+  bool xsph = false;
+  double xsph_epsilon = 0;
+  bool artificial_stress = false;
+  int artificial_stress_n = 4;
+  double spacing = 0;              // d, for f_ab = W(r_ab) / W(d)
+};
+
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual std::string name() const = 0;
+  // Fields this effect owns; the store allocates them (and only them) when the pipeline is built.
+  virtual std::vector<FieldSpec> fields() const { return {}; }
+  // Fields it reads that others own (documentation and a check at build time).
+  virtual std::vector<std::string> reads() const { return {}; }
+  virtual void initialise(ParticleStore& /*store*/) {}
+  // Before the pair loop: per-particle state from state (EOS, cut-off, artificial stress tensor).
+  virtual void computeState(ParticleStore& /*store*/) {}
+  virtual void configurePairs(PairSettings& /*settings*/) const {}
+  // After the pair loop: per-particle rates of the effect's own state (stress rate).
+  virtual void computeRates(ParticleStore& /*store*/) {}
+  // Time integration of the effect's own state: first half kick + prediction, then correction.
+  virtual void predict(ParticleStore& /*store*/, double /*dt*/) {}
+  virtual void correct(ParticleStore& /*store*/, double /*dt*/) {}
+  // Largest stable step this effect allows (Courant factor applied by the caller).
+  virtual double timeStepLimit(const ParticleStore& /*store*/, double /*smoothing_length*/) const {
+    return std::numeric_limits<double>::infinity();
+  }
+
+  long particle_updates = 0;  // work counter: particles touched by this effect's own loops
+  double seconds = 0;         // wall time spent in this effect's own loops
+};
+
+}  // namespace crater

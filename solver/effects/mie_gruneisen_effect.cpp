@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// Effect `mie_gruneisen`: pressure and bulk sound speed from density and internal energy (EOS,
+// physics.md section 3); limits dt = C h / (c + |v|).
+#include "crater/json_reader.hpp"
+#include "solver/effects/core_fields.hpp"
+#include "solver/effects/parallel.hpp"
+#include "solver/effects/registry.hpp"
+#include "solver/materials/mie_gruneisen.hpp"
+
+namespace crater::effects {
+namespace {
+
+class MieGruneisenEffect final : public Effect {
+ public:
+  explicit MieGruneisenEffect(std::vector<MieGruneisenParameters> materials) : materials_(std::move(materials)) {}
+  std::string name() const override { return "mie_gruneisen"; }
+  std::vector<std::string> reads() const override { return {fields::density, fields::internal_energy, fields::material}; }
+
+  void computeState(ParticleStore& store) override {
+    const auto& density = store.scalar(fields::density);
+    const auto& energy = store.scalar(fields::internal_energy);
+    const auto& material = store.get<IntField>(fields::material);
+    auto& pressure = store.scalar(fields::pressure);
+    auto& sound_speed = store.scalar(fields::sound_speed);
+    forEachParticle(store.size(), [&](std::size_t i) {
+      const EosState state = mieGruneisen(materials_[static_cast<std::size_t>(material[i])], density[i], energy[i]);
+      pressure[i] = state.pressure;
+      sound_speed[i] = state.sound_speed;
+    });
+    particle_updates += static_cast<long>(store.size());
+  }
+
+  double timeStepLimit(const ParticleStore& store, double h) const override {
+    const auto& c = store.get<ScalarField>(fields::sound_speed);
+    const auto& v = store.get<VectorField>(fields::velocity);
+    double limit = std::numeric_limits<double>::infinity();
+    const std::size_t n = store.size();
+#pragma omp parallel for reduction(min : limit) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) limit = std::min(limit, h / (c[i] + v[i].norm()));
+    return limit;
+  }
+
+ private:
+  std::vector<MieGruneisenParameters> materials_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> makeMieGruneisen(const Scene& scene, const nlohmann::json& parameters, const std::string& path) {
+  ObjectReader reader(parameters, scene.file, path);
+  reader.finish();  // no parameters: the constants come from each body's material
+  std::vector<MieGruneisenParameters> materials;
+  for (const auto& m : scene.materials)
+    materials.push_back({m.density, m.bulk_sound_speed, m.hugoniot_slope, m.gruneisen_gamma});
+  return std::make_unique<MieGruneisenEffect>(std::move(materials));
+}
+
+}  // namespace crater::effects

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// The catalogue of effects: names in pipeline order, parameter validation, construction.
+#pragma once
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "crater/scene.hpp"
+#include "solver/effects/effect.hpp"
+
+namespace crater::effects {
+
+// Canonical pipeline order: EOS, tension cut-off, strength, artificial stress, viscosity, XSPH.
+std::vector<std::string> knownEffects();
+
+// Throws InputError naming file and path for a bad parameter.
+void validateEffect(const std::string& name, const nlohmann::json& parameters, const std::string& file,
+                    const std::string& path);
+
+// Builds only the effects the scene names, in canonical order.
+std::vector<std::unique_ptr<Effect>> buildPipeline(const Scene& scene);
+
+// Effect constructors, one per file.
+std::unique_ptr<Effect> makeMieGruneisen(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
+std::unique_ptr<Effect> makeTensionCutoff(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
+std::unique_ptr<Effect> makeStrength(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
+std::unique_ptr<Effect> makeArtificialStress(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
+std::unique_ptr<Effect> makeArtificialViscosity(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
+std::unique_ptr<Effect> makeXsph(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
+
+}  // namespace crater::effects

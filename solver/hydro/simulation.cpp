@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: MIT
+#include "solver/hydro/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "crater/errors.hpp"
+#include "solver/effects/core_fields.hpp"
+#include "solver/effects/parallel.hpp"
+#include "solver/effects/registry.hpp"
+#include "solver/hydro/pair_rates.hpp"
+#include "solver/hydro/reductions.hpp"
+
+namespace crater {
+namespace {
+
+// Verlet skin as a fraction of h: a larger skin means fewer rebuilds but more candidates per pass.
+constexpr double kSkinOverH = 0.3;
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+template <class Work>
+void Simulation::timed(const std::string& stage, Work&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  stage_seconds_[stage] += secondsSince(start);
+}
+
+Simulation::Simulation(const Scene& scene)
+    : scene_(scene),
+      kernel_(scene.smoothingLength()),
+      neighbours_(2.0 * scene.smoothingLength(), kSkinOverH * scene.smoothingLength()) {
+  // Particles: each body's lattice, in body order.
+  std::vector<LatticeFill> fills;
+  std::size_t total = 0;
+  for (const auto& body : scene.bodies) {
+    fills.push_back(body.shape->fill(scene.spacing));
+    total += fills.back().positions.size();
+    particles_per_body_.push_back(static_cast<long>(fills.back().positions.size()));
+  }
+  store_.resize(total);
+  for (const auto& spec : fields::coreFields()) store_.declare(spec);
+  effects_ = effects::buildPipeline(scene);
+  for (const auto& effect : effects_)
+    for (const auto& spec : effect->fields()) store_.declare(spec);
+  for (const auto& effect : effects_)
+    for (const auto& field : effect->reads())
+      if (!store_.has(field))
+        throw std::logic_error("effect '" + effect->name() + "' reads field '" + field + "' that nobody declares");
+
+  auto& position = store_.vector(fields::position);
+  auto& initial = store_.vector(fields::initial_position);
+  auto& velocity = store_.vector(fields::velocity);
+  auto& density = store_.scalar(fields::density);
+  auto& mass = store_.scalar(fields::mass);
+  auto& body_of = store_.get<IntField>(fields::body);
+  auto& material_of = store_.get<IntField>(fields::material);
+  auto& id = store_.get<IdField>(fields::id);
+  std::size_t i = 0;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    const auto& body = scene.bodies[b];
+    const double rho0 = scene.materials[static_cast<std::size_t>(body.material)].density;
+    for (std::size_t k = 0; k < fills[b].positions.size(); ++k, ++i) {
+      position[i] = initial[i] = fills[b].positions[k];
+      velocity[i] = body.velocity;
+      density[i] = rho0;
+      mass[i] = rho0 * fills[b].areas[k];
+      body_of[i] = static_cast<std::int32_t>(b);
+      material_of[i] = body.material;
+      id[i] = static_cast<std::int64_t>(i);
+    }
+  }
+  for (const auto& effect : effects_) effect->configurePairs(pair_settings_);
+  for (const auto& effect : effects_) effect->initialise(store_);
+  evaluateRates();
+}
+
+void Simulation::evaluateRates() {
+  timed("neighbour_search", [&] { neighbours_.update(store_.vector(fields::position)); });
+  for (const auto& effect : effects_) {
+    const auto start = std::chrono::steady_clock::now();
+    effect->computeState(store_);
+    effect->seconds += secondsSince(start);
+  }
+  timed("pair_forces", [&] {
+    const auto& pressure = store_.scalar(fields::pressure);
+    const auto& density = store_.scalar(fields::density);
+    const Vec4* deviator = store_.data<DeviatorField>(fields::deviatoric_stress);
+    auto& t = store_.get<Sym2Field>(fields::stress_over_density2);
+    forEachParticle(store_.size(), [&](std::size_t i) {
+      const double inv2 = 1.0 / (density[i] * density[i]);
+      t[i] = Vec3(-pressure[i] * inv2, -pressure[i] * inv2, 0.0);  // sigma = -p I + S
+      if (deviator) t[i] += inv2 * Vec3(deviator[i][0], deviator[i][1], deviator[i][2]);
+    });
+    PairView view{store_.vector(fields::position).data(),
+                  store_.vector(fields::velocity).data(),
+                  store_.scalar(fields::mass).data(),
+                  density.data(),
+                  store_.scalar(fields::sound_speed).data(),
+                  t.data(),
+                  store_.data<Sym2Field>(fields::artificial_stress),
+                  &neighbours_,
+                  store_.vector(fields::acceleration).data(),
+                  store_.scalar(fields::density_rate).data(),
+                  store_.scalar(fields::energy_rate).data(),
+                  store_.data<MatrixField>(fields::velocity_gradient),
+                  store_.data<VectorField>(fields::xsph_velocity)};
+    pair_evaluations_ += computePairRates(view, kernel_, pair_settings_, 0, store_.size());
+  });
+  for (const auto& effect : effects_) {
+    const auto start = std::chrono::steady_clock::now();
+    effect->computeRates(store_);
+    effect->seconds += secondsSince(start);
+  }
+}
+
+void Simulation::step(double dt) {
+  auto& x = store_.vector(fields::position);
+  auto& v = store_.vector(fields::velocity);
+  auto& v_half = store_.vector(fields::velocity_half);
+  const auto& a = store_.vector(fields::acceleration);
+  auto& rho = store_.scalar(fields::density);
+  auto& rho_half = store_.scalar(fields::density_half);
+  const auto& drho = store_.scalar(fields::density_rate);
+  auto& e = store_.scalar(fields::internal_energy);
+  auto& e_half = store_.scalar(fields::energy_half);
+  const auto& de = store_.scalar(fields::energy_rate);
+  const Vec2* xsph = store_.data<VectorField>(fields::xsph_velocity);
+  const double half = 0.5 * dt;
+  timed("integration", [&] {
+    forEachParticle(store_.size(), [&](std::size_t i) {
+      v_half[i] = v[i] + half * a[i];
+      rho_half[i] = rho[i] + half * drho[i];
+      e_half[i] = e[i] + half * de[i];
+      x[i] += dt * (xsph ? Vec2(v_half[i] + xsph[i]) : v_half[i]);
+      v[i] = v_half[i] + half * a[i];  // predicted at t + dt with the old rates
+      rho[i] = rho_half[i] + half * drho[i];
+      e[i] = e_half[i] + half * de[i];
+    });
+  });
+  for (const auto& effect : effects_) {
+    const auto start = std::chrono::steady_clock::now();
+    effect->predict(store_, dt);
+    effect->seconds += secondsSince(start);
+  }
+  evaluateRates();
+  timed("integration", [&] {
+    forEachParticle(store_.size(), [&](std::size_t i) {
+      v[i] = v_half[i] + half * a[i];
+      rho[i] = rho_half[i] + half * drho[i];
+      e[i] = e_half[i] + half * de[i];
+    });
+  });
+  for (const auto& effect : effects_) {
+    const auto start = std::chrono::steady_clock::now();
+    effect->correct(store_, dt);
+    effect->seconds += secondsSince(start);
+  }
+}
+
+double Simulation::stableTimeStep() const {
+  double limit = std::numeric_limits<double>::infinity();
+  for (const auto& effect : effects_) limit = std::min(limit, effect->timeStepLimit(store_, kernel_.h));
+  return scene_.courant * limit;
+}
+
+Conserved Simulation::conserved() const {
+  const auto& m = store_.get<ScalarField>(fields::mass);
+  const auto& v = store_.get<VectorField>(fields::velocity);
+  const auto& e = store_.get<ScalarField>(fields::internal_energy);
+  const auto sums = deterministicSum<5>(store_.size(), [&](std::size_t i) {
+    return std::array<double, 5>{m[i], m[i] * v[i].x(), m[i] * v[i].y(), 0.5 * m[i] * v[i].squaredNorm(), m[i] * e[i]};
+  });
+  Conserved c;
+  c.mass = sums[0];
+  c.momentum = {sums[1], sums[2]};
+  c.kinetic = sums[3];
+  c.internal = sums[4];
+  return c;
+}
+
+void Simulation::checkFinite(long step, double time) const {
+  const auto& x = store_.get<VectorField>(fields::position);
+  const auto& v = store_.get<VectorField>(fields::velocity);
+  const auto& rho = store_.get<ScalarField>(fields::density);
+  const auto& e = store_.get<ScalarField>(fields::internal_energy);
+  const auto& p = store_.get<ScalarField>(fields::pressure);
+  const std::size_t n = store_.size();
+  int bad = 0;
+#pragma omp parallel for reduction(| : bad) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    bad |= !(x[i].allFinite() && v[i].allFinite() && std::isfinite(e[i]) && std::isfinite(p[i]) && rho[i] > 0 &&
+             std::isfinite(rho[i]));
+  if (!bad) return;
+  const auto& id = store_.get<IdField>(fields::id);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::string field;
+    if (!x[i].allFinite()) field = fields::position;
+    else if (!v[i].allFinite()) field = fields::velocity;
+    else if (!(std::isfinite(rho[i]) && rho[i] > 0)) field = fields::density;
+    else if (!std::isfinite(e[i])) field = fields::internal_energy;
+    else if (!std::isfinite(p[i])) field = fields::pressure;
+    if (field.empty()) continue;
+    std::ostringstream message;
+    message << "non-finite or non-physical " << field << " at step " << step << ", t = " << time * 1e6
+            << " us, particle " << id[i] << " (body " << scene_.bodies[static_cast<std::size_t>(store_.get<IntField>(fields::body)[i])].name
+            << ")";
+    throw SimulationError(message.str(), step, time, static_cast<long>(id[i]), field);
+  }
+}
+
+}  // namespace crater

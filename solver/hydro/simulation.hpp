@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// The state of one run and its time step: particles, the effect pipeline, neighbours, kernel.
+#pragma once
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crater/scene.hpp"
+#include "solver/effects/effect.hpp"
+#include "solver/kernel/cubic_spline.hpp"
+#include "solver/neighbours/verlet_list.hpp"
+#include "solver/particles/particle_store.hpp"
+
+namespace crater {
+
+struct Conserved {
+  double mass = 0;
+  Vec2 momentum = Vec2::Zero();
+  double kinetic = 0, internal = 0;
+  double total() const { return kinetic + internal; }
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+
+  // One step of kick-drift-kick leapfrog with predicted velocities (second order, one pair pass):
+  // v_half = v + dt/2 a; x += dt (v_half + xsph); predict v, rho, e, S at t + dt with the old
+  // rates; evaluate the rates; correct v = v_half + dt/2 a_new (likewise rho, e, S).
+  void step(double dt);
+  // Largest stable step: C min over effects of h / (signal speed + |v|).
+  double stableTimeStep() const;
+  Conserved conserved() const;
+  // Throws SimulationError naming step, time, particle and field when a state value is not finite.
+  void checkFinite(long step, double time) const;
+
+  ParticleStore& store() { return store_; }
+  const ParticleStore& store() const { return store_; }
+  const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  const PairSettings& pairSettings() const { return pair_settings_; }
+  const VerletList& neighbours() const { return neighbours_; }
+  const std::map<std::string, double>& stageSeconds() const { return stage_seconds_; }
+  long pairEvaluations() const { return pair_evaluations_; }
+  std::vector<long> particlesPerBody() const { return particles_per_body_; }
+
+ private:
+  void evaluateRates();
+  template <class Work>
+  void timed(const std::string& stage, Work&& work);
+
+  const Scene& scene_;
+  ParticleStore store_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  PairSettings pair_settings_;
+  CubicSpline kernel_;
+  VerletList neighbours_;
+  std::map<std::string, double> stage_seconds_;
+  long pair_evaluations_ = 0;
+  std::vector<long> particles_per_body_;
+};
+
+}  // namespace crater

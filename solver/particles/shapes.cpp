@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// Shapes and their lattice filling (square lattice of spacing d, particles at cell centres).
+#include <cmath>
+#include <numbers>
+
+#include "crater/errors.hpp"
+#include "crater/json_reader.hpp"
+#include "crater/shape.hpp"
+
+namespace crater {
+
+bool Disc::contains(const Eigen::Vector2d& point) const { return (point - centre_).norm() <= radius_; }
+double Disc::area() const { return std::numbers::pi * radius_ * radius_; }
+Eigen::AlignedBox2d Disc::bounds() const {
+  return {centre_ - Eigen::Vector2d::Constant(radius_), centre_ + Eigen::Vector2d::Constant(radius_)};
+}
+
+LatticeFill Disc::fill(double spacing) const {
+  // Cell centres at centre + (i + 1/2) d: the lattice is mirror-symmetric about both axes of the disc.
+  LatticeFill result;
+  result.spacing = {spacing, spacing};
+  const long cells = static_cast<long>(std::ceil(radius_ / spacing)) + 1;
+  for (long i = -cells; i < cells; ++i)
+    for (long j = -cells; j < cells; ++j) {
+      const Eigen::Vector2d offset((i + 0.5) * spacing, (j + 0.5) * spacing);
+      if (offset.norm() <= radius_) {
+        result.positions.push_back(centre_ + offset);
+        result.areas.push_back(spacing * spacing);
+      }
+    }
+  return result;
+}
+
+bool Rectangle::contains(const Eigen::Vector2d& point) const {
+  return (point.array() >= lo_.array()).all() && (point.array() <= hi_.array()).all();
+}
+double Rectangle::area() const { return (hi_ - lo_).prod(); }
+Eigen::AlignedBox2d Rectangle::bounds() const { return {lo_, hi_}; }
+
+LatticeFill Rectangle::fill(double spacing) const {
+  // n = round(L / d) cells per axis and spacing L / n: the extent is exact, so a 5 % change of
+  // thickness is a 5 % change of the body and not a lattice rounding.
+  LatticeFill result;
+  const Eigen::Vector2d extent = hi_ - lo_;
+  const long nx = std::max(1L, std::lround(extent.x() / spacing));
+  const long ny = std::max(1L, std::lround(extent.y() / spacing));
+  result.spacing = {extent.x() / nx, extent.y() / ny};
+  for (long i = 0; i < nx; ++i)
+    for (long j = 0; j < ny; ++j) {
+      result.positions.emplace_back(lo_.x() + (i + 0.5) * result.spacing.x(), lo_.y() + (j + 0.5) * result.spacing.y());
+      result.areas.push_back(result.spacing.x() * result.spacing.y());
+    }
+  return result;
+}
+
+std::shared_ptr<const Shape> makeShape(const nlohmann::json& node, const std::string& file, const std::string& path) {
+  ObjectReader reader(node, file, path);
+  const std::string type = reader.string("type");
+  std::shared_ptr<const Shape> shape;
+  if (type == "disc") {
+    const auto centre = reader.quantityList("centre", Dimension::length, 2);
+    const double radius = reader.quantity("radius", Dimension::length);
+    if (!(radius > 0)) reader.fail("radius", "radius must be positive");
+    shape = std::make_shared<Disc>(Eigen::Vector2d(centre[0], centre[1]), radius);
+  } else if (type == "rectangle") {
+    const auto lo = reader.quantityList("min", Dimension::length, 2);
+    const auto hi = reader.quantityList("max", Dimension::length, 2);
+    if (!(hi[0] > lo[0] && hi[1] > lo[1])) reader.fail("max", "max must exceed min along both axes");
+    shape = std::make_shared<Rectangle>(Eigen::Vector2d(lo[0], lo[1]), Eigen::Vector2d(hi[0], hi[1]));
+  } else {
+    const std::string near = didYouMean(type, {"disc", "rectangle"});
+    reader.fail("type", "unknown shape '" + type + "' (known: disc, rectangle)" +
+                            (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+  reader.finish();
+  return shape;
+}
+
+}  // namespace crater

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+// Strict JSON object reading: every problem names file, JSON pointer and what is wrong.
+#include "crater/json_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "crater/errors.hpp"
+
+namespace crater {
+
+nlohmann::json readJsonFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "", "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // Turn the byte offset into line and column.
+    const std::size_t offset = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+    const std::size_t line_start = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+    const std::size_t column = line_start == std::string::npos ? offset + 1 : offset - line_start;
+    std::string message = e.what();
+    const auto pos = message.find("syntax error");
+    if (pos != std::string::npos) message = message.substr(pos);
+    throw InputError(path.string(), "",
+                     "JSON syntax error at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
+                         message);
+  }
+}
+
+namespace {
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& candidate : candidates) {
+    const std::size_t distance = editDistance(word, candidate);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = candidate;
+    }
+  }
+  return best;
+}
+
+ObjectReader::ObjectReader(const nlohmann::json& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.is_object())
+    throw InputError(file_, path_.empty() ? "/" : path_, "expected an object, got " + std::string(node_.type_name()));
+}
+
+void ObjectReader::fail(const std::string& key, const std::string& problem) const {
+  throw InputError(file_, key.empty() ? path_ : childPath(key), problem);
+}
+
+bool ObjectReader::has(const std::string& key) const { return node_.contains(key); }
+
+const nlohmann::json& ObjectReader::child(const std::string& key) {
+  used_.insert(key);
+  if (!node_.contains(key)) fail(key, "missing required field");
+  return node_.at(key);
+}
+
+const nlohmann::json* ObjectReader::optionalChild(const std::string& key) {
+  used_.insert(key);
+  return node_.contains(key) ? &node_.at(key) : nullptr;
+}
+
+std::string ObjectReader::string(const std::string& key) {
+  const auto& value = child(key);
+  if (!value.is_string()) fail(key, "expected a string, got " + std::string(value.type_name()));
+  return value.get<std::string>();
+}
+
+std::string ObjectReader::string(const std::string& key, const std::string& fallback) {
+  return has(key) ? string(key) : (used_.insert(key), fallback);
+}
+
+double ObjectReader::number(const std::string& key) {
+  const auto& value = child(key);
+  if (!value.is_number()) fail(key, "expected a number, got " + std::string(value.type_name()));
+  const double x = value.get<double>();
+  if (!std::isfinite(x)) fail(key, "value is not finite");
+  return x;
+}
+
+double ObjectReader::number(const std::string& key, double fallback) {
+  return has(key) ? number(key) : (used_.insert(key), fallback);
+}
+
+bool ObjectReader::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) return used_.insert(key), fallback;
+  const auto& value = child(key);
+  if (!value.is_boolean()) fail(key, "expected true or false, got " + std::string(value.type_name()));
+  return value.get<bool>();
+}
+
+double ObjectReader::quantity(const std::string& key, Dimension dimension) {
+  return readQuantity(child(key), dimension, file_, childPath(key));
+}
+
+double ObjectReader::quantity(const std::string& key, Dimension dimension, double fallback_si) {
+  return has(key) ? quantity(key, dimension) : (used_.insert(key), fallback_si);
+}
+
+std::vector<double> ObjectReader::quantityList(const std::string& key, Dimension dimension, std::size_t size) {
+  return readQuantityList(child(key), dimension, file_, childPath(key), size);
+}
+
+void ObjectReader::finish() const {
+  std::vector<std::string> known(used_.begin(), used_.end());
+  for (const auto& item : node_.items()) {
+    if (used_.count(item.key())) continue;
+    const std::string near = didYouMean(item.key(), known);
+    std::string problem = "unknown key '" + item.key() + "'";
+    if (!near.empty()) problem += " (did you mean '" + near + "'?)";
+    throw InputError(file_, childPath(item.key()), problem);
+  }
+}
+
+void requireRange(double value, double lo, double hi, const std::string& file, const std::string& path,
+                  bool inclusive_low) {
+  const bool low_ok = inclusive_low ? value >= lo : value > lo;
+  if (!std::isfinite(value) || !low_ok || !(value < hi)) {
+    std::ostringstream message;
+    message << "value " << value << " is outside " << (inclusive_low ? "[" : "(") << lo << ", " << hi << ")";
+    throw InputError(file, path, message.str());
+  }
+}
+
+}  // namespace crater

@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: MIT
+// Scene loading: read, inline materials, apply --set overrides, validate into SI structs.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "crater/errors.hpp"
+#include "crater/json_reader.hpp"
+#include "crater/scene.hpp"
+#include "solver/effects/registry.hpp"
+
+namespace crater {
+namespace {
+
+constexpr double kMaxSpeed = 20e3;  // m/s: above this the Hugoniot fits of the library mean nothing
+
+std::vector<std::string> keysOf(const nlohmann::json& object) {
+  std::vector<std::string> keys;
+  if (object.is_object())
+    for (const auto& item : object.items()) keys.push_back(item.key());
+  return keys;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string result;
+  for (const auto& word : words) result += (result.empty() ? "" : ", ") + word;
+  return result;
+}
+
+// Copies every material a body names into document["materials"] and drops the unused ones.
+void inlineMaterials(nlohmann::json& document, const std::filesystem::path& library_path, const std::string& file) {
+  if (!document.is_object()) throw InputError(file, "/", "a scene must be a JSON object");
+  nlohmann::json library;
+  bool library_loaded = false;
+  nlohmann::json inline_materials = document.value("materials", nlohmann::json::object());
+  if (!inline_materials.is_object()) throw InputError(file, "/materials", "expected an object of materials by name");
+  nlohmann::json used = nlohmann::json::object();
+  if (!document.contains("bodies") || !document["bodies"].is_array()) return;  // parseScene reports it
+  const auto& bodies = document["bodies"];
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (!bodies[i].is_object() || !bodies[i].contains("material") || !bodies[i]["material"].is_string()) continue;
+    const std::string name = bodies[i]["material"].get<std::string>();
+    if (used.contains(name)) continue;
+    if (inline_materials.contains(name)) {
+      used[name] = inline_materials[name];
+      continue;
+    }
+    if (!library_loaded) {
+      if (library_path.empty() || !std::filesystem::exists(library_path))
+        throw InputError(file, "/bodies/" + std::to_string(i) + "/material",
+                         "material '" + name + "' is not in the scene and the material library '" +
+                             library_path.string() + "' does not exist");
+      library = readJsonFile(library_path);
+      library_loaded = true;
+    }
+    if (!library.contains(name)) {
+      auto known = keysOf(library);
+      const std::string near = didYouMean(name, known);
+      throw InputError(file, "/bodies/" + std::to_string(i) + "/material",
+                       "unknown material '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                           "; known: " + joined(known));
+    }
+    used[name] = library[name];
+  }
+  document["materials"] = used;
+}
+
+std::filesystem::path libraryPath(const nlohmann::json& document, const std::filesystem::path& base_dir,
+                                  const std::string& file) {
+  std::string relative = "../materials.json";
+  if (document.is_object() && document.contains("materials_file")) {
+    if (!document["materials_file"].is_string()) throw InputError(file, "/materials_file", "expected a path string");
+    relative = document["materials_file"].get<std::string>();
+  }
+  std::filesystem::path path(relative);
+  return path.is_absolute() ? path : base_dir / path;
+}
+
+Material parseMaterial(const std::string& name, const nlohmann::json& node, const std::string& file) {
+  ObjectReader reader(node, file, "/materials/" + name);
+  Material material;
+  material.name = name;
+  reader.string("description", "");
+  material.source = reader.string("source", "");
+  material.density = reader.quantity("density", Dimension::density);
+  material.bulk_sound_speed = reader.quantity("bulk_sound_speed", Dimension::speed);
+  material.hugoniot_slope = reader.number("hugoniot_slope");
+  material.gruneisen_gamma = reader.number("gruneisen_gamma");
+  material.shear_modulus = reader.quantity("shear_modulus", Dimension::pressure);
+  material.yield_stress = reader.quantity("yield_stress", Dimension::pressure);
+  const std::string base = "/materials/" + name + "/";
+  requireRange(material.density, 0, 1e5, file, base + "density");
+  requireRange(material.bulk_sound_speed, 0, 1e5, file, base + "bulk_sound_speed");
+  requireRange(material.hugoniot_slope, 0, 10, file, base + "hugoniot_slope");
+  requireRange(material.gruneisen_gamma, 0, 10, file, base + "gruneisen_gamma", true);
+  requireRange(material.shear_modulus, 0, 1e13, file, base + "shear_modulus", true);
+  requireRange(material.yield_stress, 0, 1e12, file, base + "yield_stress", true);
+  reader.finish();
+  return material;
+}
+
+double availableMemoryBytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024.0;
+  return 8.0 * 1024 * 1024 * 1024;
+}
+
+}  // namespace
+
+bool Scene::hasEffect(const std::string& effect_name) const {
+  return std::any_of(effects.begin(), effects.end(), [&](const EffectSpec& e) { return e.name == effect_name; });
+}
+
+nlohmann::json resolveSceneDocument(nlohmann::json document, const std::filesystem::path& base_dir,
+                                    const std::vector<Override>& overrides, const std::string& file) {
+  const auto library = libraryPath(document, base_dir, file);
+  inlineMaterials(document, library, file);
+  for (const auto& override_value : overrides) applyOverride(document, override_value, file);
+  inlineMaterials(document, library, file);  // a --set may have named another material
+  document.erase("materials_file");
+  return document;
+}
+
+nlohmann::json resolveSceneDocument(const std::filesystem::path& scene_file, const std::vector<Override>& overrides) {
+  return resolveSceneDocument(readJsonFile(scene_file), scene_file.parent_path(), overrides, scene_file.string());
+}
+
+Scene parseScene(const nlohmann::json& document, const std::string& file) {
+  Scene scene;
+  scene.file = file;
+  scene.document = document;
+  ObjectReader root(document, file, "");
+  scene.name = root.string("name");
+  scene.description = root.string("description", "");
+
+  ObjectReader resolution(root.child("resolution"), file, "/resolution");
+  scene.spacing = resolution.quantity("spacing", Dimension::length);
+  if (!(scene.spacing > 0)) resolution.fail("spacing", "spacing must be positive");
+  requireRange(scene.spacing, 0, 1.0, file, "/resolution/spacing");
+  scene.h_over_d = resolution.number("h_over_d", 1.5);
+  requireRange(scene.h_over_d, 1.0, 4.0, file, "/resolution/h_over_d", true);
+  resolution.finish();
+
+  scene.end_time = root.quantity("end_time", Dimension::time);
+  requireRange(scene.end_time, 0, 1.0, file, "/end_time");
+
+  if (const auto* time_step = root.optionalChild("time_step")) {
+    ObjectReader reader(*time_step, file, "/time_step");
+    scene.courant = reader.number("courant", 0.3);
+    requireRange(scene.courant, 0, 10, file, "/time_step/courant");
+    reader.finish();
+  }
+
+  if (const auto* output = root.optionalChild("output")) {
+    ObjectReader reader(*output, file, "/output");
+    if (reader.has("snapshots")) scene.snapshot_times = reader.quantityList("snapshots", Dimension::time);
+    reader.finish();
+    for (std::size_t i = 0; i < scene.snapshot_times.size(); ++i)
+      if (scene.snapshot_times[i] < 0 || scene.snapshot_times[i] > scene.end_time * (1 + 1e-12))
+        throw InputError(file, "/output/snapshots/value/" + std::to_string(i), "snapshot time outside [0, end_time]");
+  }
+  scene.snapshot_times.push_back(scene.end_time);
+  std::sort(scene.snapshot_times.begin(), scene.snapshot_times.end());
+  for (auto& t : scene.snapshot_times) t = std::min(t, scene.end_time);
+  scene.snapshot_times.erase(std::unique(scene.snapshot_times.begin(), scene.snapshot_times.end(),
+                                         [&](double a, double b) { return std::abs(a - b) <= 1e-12 * scene.end_time; }),
+                             scene.snapshot_times.end());
+
+  const auto& materials = root.child("materials");
+  if (!materials.is_object()) root.fail("materials", "expected an object of materials by name");
+  std::vector<std::string> material_names;
+  for (const auto& item : materials.items()) {
+    scene.materials.push_back(parseMaterial(item.key(), item.value(), file));
+    material_names.push_back(item.key());
+  }
+  root.optionalChild("materials_file");
+
+  const auto& bodies = root.child("bodies");
+  if (!bodies.is_array() || bodies.empty()) root.fail("bodies", "expected a non-empty list of bodies");
+  double estimated_particles = 0;
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const std::string path = "/bodies/" + std::to_string(i);
+    ObjectReader reader(bodies[i], file, path);
+    Body body;
+    body.name = reader.string("name");
+    const std::string material = reader.string("material");
+    const auto found = std::find(material_names.begin(), material_names.end(), material);
+    if (found == material_names.end()) reader.fail("material", "unknown material '" + material + "'");
+    body.material = static_cast<int>(found - material_names.begin());
+    body.shape = makeShape(reader.child("shape"), file, path + "/shape");
+    const auto velocity = reader.quantityList("velocity", Dimension::speed, 2);
+    body.velocity = {velocity[0], velocity[1]};
+    if (body.velocity.norm() > kMaxSpeed)
+      reader.fail("velocity", "speed above 20 km/s is outside what the material models describe");
+    reader.finish();
+    for (const auto& other : scene.bodies)
+      if (other.name == body.name) reader.fail("name", "two bodies are named '" + body.name + "'");
+    estimated_particles += body.shape->area() / (scene.spacing * scene.spacing);
+    scene.bodies.push_back(body);
+  }
+
+  if (const auto* limits = root.optionalChild("limits")) {
+    ObjectReader reader(*limits, file, "/limits");
+    scene.max_particles = reader.number("max_particles", 0);
+    reader.finish();
+  }
+  // Memory guard: about 1 KiB per particle with every effect on; leave half the free memory.
+  const double guard = scene.max_particles > 0 ? scene.max_particles : availableMemoryBytes() / 2.0 / 1024.0;
+  if (estimated_particles > guard) {
+    std::ostringstream message;
+    message << "about " << static_cast<long>(estimated_particles) << " particles exceed the memory guard of "
+            << static_cast<long>(guard) << " (free memory / 2 KiB per particle, or /limits/max_particles)";
+    throw InputError(file, "/resolution/spacing", message.str());
+  }
+
+  // Bodies overlap when a particle of one lies inside another's shape.
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const LatticeFill fill = scene.bodies[i].shape->fill(scene.spacing);
+    if (fill.positions.empty())
+      throw InputError(file, "/bodies/" + std::to_string(i) + "/shape", "body has no particles at this spacing");
+    for (std::size_t j = 0; j < scene.bodies.size(); ++j) {
+      if (i == j) continue;
+      for (const auto& p : fill.positions)
+        if (scene.bodies[j].shape->contains(p))
+          throw InputError(file, "/bodies/" + std::to_string(i) + "/shape",
+                           "body '" + scene.bodies[i].name + "' overlaps body '" + scene.bodies[j].name + "'");
+    }
+  }
+
+  const auto& effects = root.child("effects");
+  if (!effects.is_object()) root.fail("effects", "expected an object of effects by name, e.g. {\"mie_gruneisen\": {}}");
+  const auto known = effects::knownEffects();
+  for (const auto& item : effects.items()) {
+    if (std::find(known.begin(), known.end(), item.key()) == known.end()) {
+      const std::string near = didYouMean(item.key(), known);
+      throw InputError(file, "/effects/" + item.key(),
+                       "unknown effect '" + item.key() + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                           "; known: " + joined(known));
+    }
+    effects::validateEffect(item.key(), item.value(), file, "/effects/" + item.key());
+  }
+  for (const auto& name : known)  // canonical pipeline order, whatever the order in the file
+    if (effects.contains(name)) scene.effects.push_back({name, effects[name]});
+  if (!scene.hasEffect("mie_gruneisen"))
+    throw InputError(file, "/effects", "an equation of state is required: add \"mie_gruneisen\": {}");
+  root.finish();
+  scene.hash = jsonHash(document);
+  return scene;
+}
+
+Scene loadScene(const std::filesystem::path& scene_file, const std::vector<Override>& overrides) {
+  return parseScene(resolveSceneDocument(scene_file, overrides), scene_file.string());
+}
+
+std::string jsonHash(const nlohmann::json& document) {
+  // nlohmann's object is an ordered std::map, so dump() is canonical.
+  const std::string text = document.dump();
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ULL;
+  }
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
+}  // namespace crater

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: MIT
+// The recipe of one run: build the simulation, step to each output time, write snapshots and
+// diagnostics, measure the metrics, write run.json.
+#include "crater/simulate.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "crater/atomic_file.hpp"
+#include "crater/errors.hpp"
+#include "crater/version.hpp"
+#include "solver/effects/core_fields.hpp"
+#include "solver/hydro/simulation.hpp"
+#include "solver/io/snapshot_writer.hpp"
+#include "solver/metrics/impact_metrics.hpp"
+
+namespace crater {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+nlohmann::json conservedJson(const Conserved& c, double time, long step) {
+  return {{"time_s", time}, {"step", step}, {"mass_kg_per_m", c.mass},
+          {"momentum_kg_m_s_per_m", {c.momentum.x(), c.momentum.y()}}, {"kinetic_j_per_m", c.kinetic},
+          {"internal_j_per_m", c.internal}, {"total_j_per_m", c.total()}};
+}
+
+nlohmann::json optionalMm(const std::optional<double>& metres) {
+  return metres ? nlohmann::json(*metres * 1e3) : nlohmann::json(nullptr);
+}
+
+ImpactGeometry geometryOf(const Scene& scene) {
+  ImpactGeometry g;
+  g.spacing = scene.spacing;
+  if (!scene.bodies.empty()) {
+    const auto projectile = scene.bodies[0].shape->bounds();
+    g.impact_y = projectile.center().y();
+    g.core_half_width = 0.25 * projectile.sizes().y();
+  }
+  if (scene.bodies.size() > 1) {
+    const auto plate = scene.bodies[1].shape->bounds();
+    g.plate_front_x = plate.min().x();
+    g.plate_thickness = plate.sizes().x();
+  }
+  return g;
+}
+
+class Progress {
+ public:
+  Progress(bool enabled, double end_time) : enabled_(enabled), tty_(::isatty(2) != 0), end_time_(end_time) {}
+  void update(double t, long step, double dt, double wall, bool force = false) {
+    if (!enabled_ || (!force && wall - last_ < (tty_ ? 0.5 : 5.0))) return;
+    last_ = wall;
+    const double eta = t > 0 ? wall * (end_time_ - t) / t : 0.0;
+    std::fprintf(stderr, "%scrater: t = %.3f / %.3f us  step %ld  dt = %.3g ns  wall %.1f s  ETA %.1f s%s",
+                 tty_ ? "\r" : "", t * 1e6, end_time_ * 1e6, step, dt * 1e9, wall, eta, tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void done() {
+    if (enabled_ && tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_, tty_;
+  double end_time_, last_ = -1e9;
+};
+
+}  // namespace
+
+RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, const RunOptions& options) {
+  const auto wall_start = Clock::now();
+  const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - wall_start).count(); };
+  std::filesystem::create_directories(out_dir);
+  const int threads = options.threads > 0 ? options.threads : omp_get_num_procs();
+  omp_set_num_threads(threads);
+
+  RunResult result;
+  nlohmann::json& record = result.record;
+  record["crater_version"] = kVersion;
+  record["scene"] = scene.document;
+  record["scene_hash"] = scene.hash;
+  record["threads"] = threads;
+
+  Simulation simulation(scene);
+  std::unique_ptr<SnapshotWriter> writer;
+  if (options.write_snapshots) writer = std::make_unique<SnapshotWriter>(out_dir, scene);
+  double output_seconds = 0;
+  const auto writeSnapshot = [&](double t, long step) {
+    if (!writer) return;
+    const auto start = Clock::now();
+    writer->write(simulation.store(), t, step);
+    output_seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  };
+
+  const Conserved initial = simulation.conserved();
+  nlohmann::json snapshots_diagnostics = nlohmann::json::array();
+  double energy_error = 0, momentum_error = 0, mass_error = 0;
+  const double momentum_scale = std::max(initial.momentum.norm(), 1e-300);
+  const double energy_scale = std::max(std::abs(initial.total()), 1e-300);
+  const auto diagnose = [&](double t, long step, bool at_snapshot) {
+    const Conserved c = simulation.conserved();
+    energy_error = std::max(energy_error, std::abs(c.total() - initial.total()) / energy_scale);
+    momentum_error = std::max(momentum_error, (c.momentum - initial.momentum).norm() / momentum_scale);
+    mass_error = std::max(mass_error, std::abs(c.mass - initial.mass) / initial.mass);
+    if (at_snapshot) snapshots_diagnostics.push_back(conservedJson(c, t, step));
+  };
+
+  double t = 0;
+  long step = 0;
+  double dt_min = std::numeric_limits<double>::infinity(), dt_max = 0;
+  const double dt_initial = simulation.stableTimeStep();
+  std::size_t next_output = 0;
+  if (scene.snapshot_times.front() <= 0) {
+    writeSnapshot(0, 0);
+    diagnose(0, 0, true);
+    ++next_output;
+  }
+  Progress progress(options.progress, scene.end_time);
+  double dt = dt_initial;
+  try {
+    while (next_output < scene.snapshot_times.size()) {
+      const double target = scene.snapshot_times[next_output];
+      const double dt_stable = simulation.stableTimeStep();
+      if (!(dt_stable >= 1e-3 * dt_initial))
+        throw SimulationError("time step collapsed to " + std::to_string(dt_stable * 1e9) + " ns (start: " +
+                                  std::to_string(dt_initial * 1e9) + " ns) at step " + std::to_string(step),
+                              step, t, -1, "dt");
+      // Land exactly on the next output time without a sliver step: split the rest evenly.
+      const double remaining = target - t;
+      dt = remaining / std::ceil(remaining / dt_stable * (1 - 1e-12));
+      simulation.step(dt);
+      ++step;
+      t = (std::abs(t + dt - target) <= 1e-9 * dt) ? target : t + dt;
+      dt_min = std::min(dt_min, dt);
+      dt_max = std::max(dt_max, dt);
+      simulation.checkFinite(step, t);
+      const bool at_output = t >= target;
+      if (at_output) {
+        writeSnapshot(t, step);
+        ++next_output;
+      }
+      diagnose(t, step, at_output);
+      progress.update(t, step, dt, wall());
+      if (options.on_step) options.on_step();
+      if (options.stop_requested && options.stop_requested->load()) {
+        result.interrupted = true;
+        result.failure = "interrupted by a signal";
+        break;
+      }
+      if (options.wall_time_limit_s > 0 && wall() > options.wall_time_limit_s)
+        throw SimulationError("wall-time limit of " + std::to_string(options.wall_time_limit_s) + " s exceeded at t = " +
+                                  std::to_string(t * 1e6) + " us",
+                              step, t, -1, "wall_time");
+    }
+    progress.update(t, step, dt, wall(), true);
+    result.ok = !result.interrupted;
+  } catch (const SimulationError& e) {
+    progress.done();
+    result.ok = false;
+    result.exit_code = kExitSimulationError;
+    result.failure = e.what();
+    record["failure"] = {{"message", e.what()}, {"step", e.step()}, {"time_s", e.timeS()},
+                         {"particle", e.particle()}, {"field", e.field()}};
+    writeSnapshot(t, step);  // the last state, for diagnosis
+  }
+  progress.done();
+  if (writer) writer->finish();
+
+  const auto& store = simulation.store();
+  const ImpactMetrics metrics =
+      measureImpact(store.get<VectorField>(fields::position), store.get<VectorField>(fields::initial_position),
+                    store.get<IntField>(fields::body), geometryOf(scene));
+
+  record["status"] = result.ok ? "completed" : (result.interrupted ? "interrupted" : "failed");
+  if (!result.ok && !record.contains("failure")) record["failure"] = {{"message", result.failure}};
+  nlohmann::json effects = nlohmann::json::array();
+  for (const auto& effect : simulation.effects())
+    effects.push_back({{"name", effect->name()}, {"seconds", effect->seconds}, {"particle_updates", effect->particle_updates}});
+  record["effects"] = effects;
+  const auto& settings = simulation.pairSettings();
+  record["pair_terms"] = {{"velocity_gradient", settings.velocity_gradient}, {"viscosity", settings.viscosity},
+                          {"artificial_stress", settings.artificial_stress}, {"xsph", settings.xsph}};
+  nlohmann::json per_body = nlohmann::json::object();
+  const auto counts = simulation.particlesPerBody();
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) per_body[scene.bodies[b].name] = counts[b];
+  record["particles"] = {{"total", store.size()}, {"per_body", per_body}};
+  nlohmann::json allocated = nlohmann::json::array();
+  for (const auto& [name, spec] : store.specs()) allocated.push_back(name);
+  record["fields"] = allocated;
+  record["bytes_per_particle"] = static_cast<double>(store.bytesPerParticle()) +
+                                 static_cast<double>(simulation.neighbours().bytes()) / std::max<double>(1, store.size());
+  record["steps"] = step;
+  record["time_s"] = t;
+  record["dt_initial_s"] = dt_initial;
+  record["dt_min_s"] = step > 0 ? dt_min : 0.0;
+  record["dt_max_s"] = dt_max;
+  record["neighbour_builds"] = simulation.neighbours().builds();
+  record["pair_evaluations"] = simulation.pairEvaluations();
+  record["pairs_per_particle"] =
+      static_cast<double>(simulation.pairEvaluations()) / std::max<double>(1, static_cast<double>(store.size()) * (step + 1));
+  nlohmann::json stages = simulation.stageSeconds();
+  for (const auto& effect : simulation.effects()) stages["effect:" + effect->name()] = effect->seconds;
+  stages["output"] = output_seconds;
+  record["stage_times_s"] = stages;
+  record["diagnostics"] = {{"snapshots", snapshots_diagnostics}, {"energy_error_rel", energy_error},
+                           {"momentum_error_rel", momentum_error}, {"mass_error_rel", mass_error},
+                           {"sampled", "every step"}};
+  record["metrics"] = {{"crater_diameter_mm", optionalMm(metrics.crater_diameter)},
+                       {"longitudinal_diameter_mm", optionalMm(metrics.longitudinal_diameter)},
+                       {"penetration_mm", optionalMm(metrics.penetration)},
+                       {"projectile_fragment_particles", metrics.projectile_fragment_particles},
+                       {"plate_debris_particles", metrics.plate_debris_particles}};
+  const double wall_s = wall();
+  record["wall_time_s"] = wall_s;
+  record["ns_per_particle_step"] = step > 0 ? wall_s * 1e9 / (static_cast<double>(store.size()) * step) : 0.0;
+  writeFileAtomic(out_dir / "run.json", record.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace crater

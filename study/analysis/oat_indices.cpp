@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: MIT
+// SI, EI, PC and the variance mapping: physics.md section 2, with the paper's misprints corrected.
+#include <gsl/gsl_cdf.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "crater/study/oat.hpp"
+
+namespace crater::study {
+
+double rangeSigmasFromPercentiles(double low_percent, double high_percent) {
+  // [PL, PH] read as the [low, high] percentiles of a normal variable: width in standard deviations.
+  return gsl_cdf_ugaussian_Pinv(high_percent / 100.0) - gsl_cdf_ugaussian_Pinv(low_percent / 100.0);
+}
+
+double inputVariance(double low_value, double high_value, double range_sigmas) {
+  const double sigma = (high_value - low_value) / range_sigmas;  // Var[P] = ((PH - PL) / 3.3)^2
+  return sigma * sigma;
+}
+
+namespace {
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+}  // namespace
+
+LocalIndex localIndex(const Observation& q0, const Observation& ql, const Observation& qh, double p0,
+                      double pl, double ph) {
+  LocalIndex index;
+  index.P0 = p0;
+  index.PL = pl;
+  index.PH = ph;
+  index.QL = ql.value;
+  index.QH = qh.value;
+  if (!q0.value) {
+    const std::string why = "base run has no value: " + q0.missing_reason;
+    for (const char* field : {"slope_low", "slope_high", "SI", "EI", "nonlinearity"}) index.reasons[field] = why;
+    return index;
+  }
+  const double base = *q0.value;
+  if (p0 == pl || p0 == ph) {
+    const std::string why = "P0 = " + formatNumber(p0) + ": a relative step gives no perturbation";
+    for (const char* field : {"slope_low", "slope_high", "SI", "EI", "nonlinearity"}) index.reasons[field] = why;
+    return index;
+  }
+  // One-sided slopes; SI averages their magnitudes (physics.md section 2, SI, denominator P0 - PH).
+  if (ql.value)
+    index.slope_low = (base - *ql.value) / (p0 - pl);
+  else
+    index.reasons["slope_low"] = "low run has no value: " + ql.missing_reason;
+  if (qh.value)
+    index.slope_high = (qh.value.value() - base) / (ph - p0);
+  else
+    index.reasons["slope_high"] = "high run has no value: " + qh.missing_reason;
+
+  if (index.slope_low && index.slope_high) {
+    index.SI = (std::abs(*index.slope_low) + std::abs(*index.slope_high)) / 2.0;
+    if (*index.slope_low != 0.0)
+      index.nonlinearity = *index.slope_high / *index.slope_low;
+    else
+      index.reasons["nonlinearity"] = "slope_low is zero";
+    if ((*index.slope_low) * (*index.slope_high) < 0) index.flags.push_back("sign_change");
+  } else if (index.slope_low || index.slope_high) {
+    index.SI = std::abs(index.slope_low ? *index.slope_low : *index.slope_high);
+    index.flags.push_back("degraded");
+    index.reasons["SI"] = std::string("one-sided: ") + (index.slope_low ? "high" : "low") + " side missing";
+    index.reasons["nonlinearity"] = "needs both sides";
+  } else {
+    index.reasons["SI"] = "both perturbed runs have no value";
+    index.reasons["nonlinearity"] = "needs both sides";
+  }
+
+  if (!index.SI) {
+    index.reasons["EI"] = "SI is null";
+  } else if (base == 0.0) {
+    index.reasons["EI"] = "Q0 = 0: elasticity undefined";
+  } else {
+    index.EI = *index.SI * std::abs(p0 / base);  // EI = SI P0 / Q0, as a magnitude like SI
+  }
+  return index;
+}
+
+void percentageContributions(std::vector<LocalIndex>& indices, const std::vector<double>& variances,
+                             const std::vector<std::string>& names) {
+  // PC_i = SI_i^2 Var_i / sum_j SI_j^2 Var_j x 100 (physics.md section 2).
+  double total = 0;
+  std::string missing;
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    if (!indices[i].SI) {
+      missing += (missing.empty() ? "" : ", ") + (i < names.size() ? names[i] : "#" + std::to_string(i));
+      continue;
+    }
+    total += (*indices[i].SI) * (*indices[i].SI) * variances[i];
+  }
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    if (!missing.empty()) {
+      indices[i].PC.reset();
+      indices[i].reasons["PC"] = "SI of " + missing + " is null, so the variance sum is unknown";
+    } else if (!(total > 0)) {
+      indices[i].PC.reset();
+      indices[i].reasons["PC"] = "every slope is zero: no variance to apportion";
+    } else {
+      indices[i].PC = 100.0 * (*indices[i].SI) * (*indices[i].SI) * variances[i] / total;
+    }
+  }
+}
+
+}  // namespace crater::study

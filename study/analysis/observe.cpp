@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// Reading one metric of one run record, with the reason when it cannot be used.
+#include <cmath>
+
+#include "crater/study/records.hpp"
+
+namespace crater::study {
+
+Observation observe(const RunRecords& records, const std::string& hash, const std::string& metric) {
+  const std::string run = "run " + hash.substr(0, 12);
+  const nlohmann::json* record = records.find(hash);
+  if (record == nullptr) return {std::nullopt, run + " has no complete record"};
+  const std::string status = record->value("status", std::string("unknown"));
+  if (status != "completed") {
+    const nlohmann::json failure = record->value("failure", nlohmann::json());
+    return {std::nullopt, run + " " + status + (failure.is_string() ? ": " + failure.get<std::string>() : "")};
+  }
+  const nlohmann::json metrics = record->value("metrics", nlohmann::json::object());
+  if (!metrics.is_object() || !metrics.contains(metric)) return {std::nullopt, run + " has no metric '" + metric + "'"};
+  const nlohmann::json& value = metrics[metric];
+  if (!value.is_number() || !std::isfinite(value.get<double>()))
+    return {std::nullopt, run + ": metric '" + metric + "' is not a finite number (" + value.dump() + ")"};
+  return {value.get<double>(), ""};
+}
+
+}  // namespace crater::study

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// The `oat` campaign kind: settings and expansion (a base run plus PL and PH per parameter).
+#include <set>
+
+#include "crater/errors.hpp"
+#include "crater/json_reader.hpp"
+#include "crater/study/oat.hpp"
+#include "crater/study/plan.hpp"
+
+namespace crater::study {
+using nlohmann::json;
+
+std::shared_ptr<const Method> OatMethod::parse(ObjectReader& reader) {
+  auto method = std::make_shared<OatMethod>();
+  const std::string& file = reader.file();
+  const json& list = reader.child("parameters");
+  if (!list.is_array() || list.empty())
+    reader.fail("parameters", "expected a non-empty array of {name, label, pointer}");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = reader.childPath("parameters") + "/" + std::to_string(i);
+    if (!list[i].is_object()) throw InputError(file, path, "expected an object {name, label, pointer}");
+    ObjectReader item(list[i], file, path);
+    OatParameter parameter;
+    parameter.name = item.string("name");
+    if (!names.insert(parameter.name).second) item.fail("name", "parameter '" + parameter.name + "' appears twice");
+    parameter.label = item.string("label", parameter.name);
+    parameter.pointer = item.string("pointer");
+    if (parameter.pointer.empty() || parameter.pointer[0] != '/')
+      item.fail("pointer", "'" + parameter.pointer + "' is not a JSON pointer");
+    parameter.description = item.string("description", "");
+    item.finish();
+    method->parameters.push_back(std::move(parameter));
+  }
+  method->relative_step = reader.number("relative_step", 0.05);
+  requireRange(method->relative_step, 0.0, 1.0, file, reader.childPath("relative_step"));
+
+  if (const json* variance = reader.optionalChild("variance")) {
+    const std::string path = reader.childPath("variance");
+    if (!variance->is_object())
+      throw InputError(file, path, "expected {\"range_sigmas\": 3.3} or {\"from_percentiles\": [5, 95]}");
+    ObjectReader item(*variance, file, path);
+    if (item.has("range_sigmas") == item.has("from_percentiles"))
+      item.fail("range_sigmas", "give exactly one of range_sigmas and from_percentiles");
+    if (item.has("range_sigmas")) {
+      method->variance.range_sigmas = item.number("range_sigmas");
+      if (!(method->variance.range_sigmas > 0)) item.fail("range_sigmas", "must be positive");
+    } else {
+      const json& pair = item.child("from_percentiles");
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number() || !pair[1].is_number())
+        item.fail("from_percentiles", "expected two percentiles [low, high], e.g. [5, 95]");
+      const double low = pair[0].get<double>(), high = pair[1].get<double>();
+      if (!(low > 0 && low < high && high < 100))
+        item.fail("from_percentiles", "need 0 < low < high < 100");
+      method->variance.percentiles = {low, high};
+      method->variance.range_sigmas = rangeSigmasFromPercentiles(low, high);
+    }
+    item.finish();
+  }
+  return method;
+}
+
+json OatMethod::describe() const {
+  json parameter_list = json::array();
+  for (const OatParameter& p : parameters)
+    parameter_list.push_back({{"name", p.name}, {"label", p.label}, {"pointer", p.pointer}, {"description", p.description}});
+  json variance_json = {{"range_sigmas", variance.range_sigmas}};
+  if (!variance.percentiles.empty()) variance_json["from_percentiles"] = variance.percentiles;
+  return {{"kind", kind()}, {"relative_step", relative_step}, {"variance", variance_json}, {"parameters", parameter_list}};
+}
+
+void OatMethod::expand(const Design& design, Plan& plan) const {
+  for (std::size_t b = 0; b < plan.base_points.size(); ++b) {
+    const BasePoint& point = plan.base_points[b];
+    std::vector<Override> base_overrides = design.set;
+    base_overrides.insert(base_overrides.end(), point.overrides.begin(), point.overrides.end());
+    const json base_document = resolveRunDocument(design, base_overrides);
+
+    PlannedRun base;
+    base.base_point = b;
+    base.role = "base";
+    base.factors = point.factors;
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+      try {
+        base.parameters[parameters[i].name] = numberAt(base_document, parameters[i].pointer, design.file);
+      } catch (const InputError& error) {
+        throw InputError(design.file, "/parameters/" + std::to_string(i) + "/pointer", error.problem());
+      }
+    }
+    base.document = base_document;
+    base.hash = runHash(design, base.document);
+    const json base_values = base.parameters;
+    plan.add(std::move(base));
+
+    for (const OatParameter& parameter : parameters) {
+      const double p0 = base_values[parameter.name].get<double>();
+      for (const auto& [role, factor] : {std::pair{"low", 1.0 - relative_step}, std::pair{"high", 1.0 + relative_step}}) {
+        PlannedRun run;
+        run.base_point = b;
+        run.role = role;
+        run.parameter = parameter.name;
+        run.factors = point.factors;
+        std::vector<Override> overrides = base_overrides;
+        overrides.push_back({parameter.pointer, json(factor * p0)});  // PL = (1 - delta) P0, PH = (1 + delta) P0
+        run.document = resolveRunDocument(design, overrides);
+        run.parameters = base_values;
+        run.parameters[parameter.name] = numberAt(run.document, parameter.pointer, design.file);
+        run.hash = runHash(design, run.document);
+        plan.add(std::move(run));
+      }
+    }
+  }
+}
+
+}  // namespace crater::study

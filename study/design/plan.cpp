@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// Expansion of a design into runs: base points from factors, runs from the method, de-duplicated by hash.
+#include "crater/study/plan.hpp"
+
+#include "crater/errors.hpp"
+#include "crater/scene.hpp"
+#include "crater/study/design.hpp"
+#include "crater/version.hpp"
+
+namespace crater::study {
+using nlohmann::json;
+
+void Plan::add(PlannedRun run) {
+  const auto [it, inserted] = index_by_hash_.emplace(run.hash, runs.size());
+  if (inserted) unique.push_back(runs.size());
+  runs.push_back(std::move(run));
+}
+
+json Plan::summary() const {
+  json list = json::array();
+  for (const PlannedRun& run : runs) {
+    json entry = {{"hash", run.hash}, {"base_point", run.base_point}, {"role", run.role}};
+    if (!run.parameter.empty()) entry["parameter"] = run.parameter;
+    list.push_back(std::move(entry));
+  }
+  return list;
+}
+
+std::vector<BasePoint> basePoints(const Design& design) {
+  std::vector<BasePoint> points(1);
+  for (const Factor& factor : design.factors) {
+    std::vector<BasePoint> next;
+    for (const BasePoint& point : points) {
+      for (const json& level : factor.levels) {
+        BasePoint extended = point;
+        extended.factors[factor.name] = level;
+        for (const std::string& pointer : factor.pointers) extended.overrides.push_back({pointer, level});
+        next.push_back(std::move(extended));
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
+json resolveRunDocument(const Design& design, const std::vector<Override>& overrides) {
+  json document = design.base;
+  // Overrides first: the resolver then inlines exactly the materials the run names, from the
+  // design's own inlined library (never from disk, so a stored campaign stays reproducible).
+  for (const Override& override_value : overrides) applyOverride(document, override_value, design.file);
+  if (design.base_is_scene) return resolveSceneDocument(std::move(document), design.base_dir, {}, design.file);
+  return document;
+}
+
+namespace {
+// 1050 and 1050.0 are the same input: hash every number as a double.
+json canonicalNumbers(json value) {
+  if (value.is_number()) return json(value.get<double>());
+  if (value.is_structured())
+    for (auto& item : value) item = canonicalNumbers(std::move(item));
+  return value;
+}
+}  // namespace
+
+std::string runHash(const Design& design, const json& document) {
+  // The solver version is part of the name: a new solver never reuses an old record.
+  return jsonHash({{"document", canonicalNumbers(document)}, {"model", design.model.identity()}, {"solver_version", kVersion}});
+}
+
+Plan expandDesign(const Design& design) {
+  Plan plan;
+  plan.base_points = basePoints(design);
+  design.method->expand(design, plan);
+  if (design.model.type == "sph") {
+    // Every scene is validated before the first run, so a bad design fails in a second, not an hour.
+    for (std::size_t i = 0; i < plan.uniqueCount(); ++i) {
+      const PlannedRun& run = plan.uniqueRun(i);
+      try {
+        parseScene(run.document, design.file);
+      } catch (const InputError& error) {
+        throw InputError(design.file, "", "the scene of run " + run.hash + " (base point " +
+                                              run.factors.dump() + ", " + run.role +
+                                              (run.parameter.empty() ? "" : " " + run.parameter) +
+                                              ") is invalid: " + error.what());
+      }
+    }
+  }
+  return plan;
+}
+
+}  // namespace crater::study

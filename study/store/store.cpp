@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+// The campaign folder on disk: study.json, per-run input.json / run.json / log / running marker.
+#include "crater/study/store.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+#include "crater/atomic_file.hpp"
+#include "crater/errors.hpp"
+#include "crater/json_reader.hpp"
+#include "crater/study/design.hpp"
+#include "crater/study/plan.hpp"
+#include "crater/version.hpp"
+
+namespace crater::study {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string hostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+std::string utcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+const char* runStateName(RunState state) {
+  switch (state) {
+    case RunState::pending: return "pending";
+    case RunState::running: return "running";
+    case RunState::completed: return "done";
+    case RunState::failed: return "failed";
+  }
+  return "unknown";
+}
+
+namespace {
+std::optional<std::string> readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+}  // namespace
+
+bool Store::hasStudy() const { return fs::exists(studyFile()); }
+
+json Store::readStudy() const {
+  const json study = readJsonFile(studyFile());
+  if (!study.is_object() || !study.contains("design") || !study.contains("design_hash"))
+    throw InputError(studyFile().string(), "", "not a campaign record (no design / design_hash)");
+  return study;
+}
+
+void Store::writeStudy(const Design& design, const Plan& plan) const {
+  fs::create_directories(root_ / "runs");
+  json study = {{"schema_version", 1},
+                {"crater_version", kVersion},
+                {"written", utcNow()},
+                {"design_name", design.name},
+                {"design_file", design.document.value("design_file", design.file)},
+                {"design_hash", design.hash},
+                {"kind", design.kind},
+                {"unique_runs", plan.uniqueCount()},
+                {"runs", plan.summary()},
+                {"design", design.document}};
+  writeFileAtomic(studyFile(), study.dump(2) + "\n");
+}
+
+void Store::writeInput(const Design& design, const PlannedRun& run) const {
+  const fs::path dir = runDir(run.hash);
+  fs::create_directories(dir);
+  const json input = {{"hash", run.hash},
+                      {"solver_version", kVersion},
+                      {"model", design.model.identity()},
+                      {"factors", run.factors},
+                      {"parameters", run.parameters},
+                      {"document", run.document}};
+  const std::string text = input.dump(2) + "\n";
+  const fs::path path = dir / "input.json";
+  if (const auto existing = readText(path); existing && *existing == text) return;
+  writeFileAtomic(path, text);
+}
+
+std::optional<json> Store::record(const std::string& hash) const {
+  const auto text = readText(runDir(hash) / "run.json");
+  if (!text) return std::nullopt;
+  return openSealedRecord(*text);
+}
+
+void Store::commitRecord(const std::string& hash, const json& record) const {
+  fs::create_directories(runDir(hash));
+  writeFileAtomic(runDir(hash) / "run.json", sealRecord(record));
+}
+
+RunRecords Store::records(const Plan& plan) const {
+  RunRecords records;
+  for (std::size_t i = 0; i < plan.uniqueCount(); ++i) {
+    const std::string& hash = plan.uniqueRun(i).hash;
+    if (auto found = record(hash)) records.by_hash.emplace(hash, std::move(*found));
+  }
+  return records;
+}
+
+void Store::markRunning(const std::string& hash, int rank, const std::string& host) const {
+  fs::create_directories(runDir(hash));
+  const json marker = {{"rank", rank}, {"host", host}, {"pid", static_cast<long>(getpid())}, {"started", utcNow()}};
+  writeFileAtomic(runDir(hash) / "running", marker.dump() + "\n");
+}
+
+void Store::clearRunning(const std::string& hash) const {
+  std::error_code ignored;
+  fs::remove(runDir(hash) / "running", ignored);
+}
+
+RunState Store::state(const std::string& hash, bool campaign_alive) const {
+  if (const auto found = record(hash))
+    return found->value("status", std::string()) == "completed" ? RunState::completed : RunState::failed;
+  if (campaign_alive && fs::exists(runDir(hash) / "running")) return RunState::running;
+  return RunState::pending;
+}
+
+void Store::appendLog(const std::string& hash, const std::string& line) const {
+  fs::create_directories(runDir(hash));
+  std::ofstream log(runDir(hash) / "log", std::ios::app);
+  log << utcNow() << " " << line << "\n";
+}
+
+}  // namespace crater::study

@@ -1,0 +1,22 @@
+# Tests of the plotting scripts in plot/ (label `plot`). They run Debian's /usr/bin/python3,
+# which has python3-matplotlib, python3-h5py and python3-numpy; the first python3 on PATH may not.
+set(CRATER_PLOT_PYTHON /usr/bin/python3)
+if(NOT EXISTS ${CRATER_PLOT_PYTHON})
+  message(STATUS "plot tests skipped: ${CRATER_PLOT_PYTHON} not found "
+                 "(install python3-matplotlib python3-h5py python3-numpy)")
+  return()
+endif()
+
+set(plot_test_script ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.py)
+# One ctest per test class so that `ctest -j` runs them side by side.
+foreach(group IN ITEMS PngCheckTests SnapshotTests StudyTests ConvergenceTests)
+  add_test(NAME plot_${group} COMMAND ${CRATER_PLOT_PYTHON} ${plot_test_script} ${group})
+  set_tests_properties(plot_${group} PROPERTIES LABELS plot TIMEOUT 600)
+endforeach()
+
+# The real solver on a tiny scene (d = 0.5 mm, 1 us), then plot_snapshots.py on its output.
+add_test(NAME plot_real_run
+  COMMAND ${CRATER_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/real_run.py
+          $<TARGET_FILE:crater> ${CMAKE_SOURCE_DIR}/designs/scenes/sphere-plate.json
+          ${CMAKE_CURRENT_BINARY_DIR}/plot_real_run)
+set_tests_properties(plot_real_run PROPERTIES LABELS plot TIMEOUT 1800)

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// Helpers for the study tests: scratch folders, JSON files, running `crater` as a user would.
+#pragma once
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace crater::test {
+
+inline std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("crater-study-test-" + std::to_string(getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline void writeJson(const std::filesystem::path& path, const nlohmann::json& value) {
+  std::ofstream(path) << value.dump(2) << "\n";
+}
+
+inline nlohmann::json readJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+inline std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline std::string quoted(const std::string& word) { return "'" + word + "'"; }
+
+// Runs `crater ARGS` (stdout and stderr into `log`); returns the exit code.
+inline int runCrater(const std::string& args, const std::filesystem::path& log, const std::string& launcher = "") {
+  const std::string command = (launcher.empty() ? "" : launcher + " ") + quoted(CRATER_BINARY) + " " + args + " > " +
+                              quoted(log.string()) + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Starts `crater ARGS...` in the background (output into `log`); returns its pid.
+inline pid_t spawnCrater(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::ofstream(log.string()).close();
+    const int fd = ::open(log.c_str(), O_WRONLY | O_TRUNC);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<std::string> all = {CRATER_BINARY};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(CRATER_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+inline int waitExit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Sealed run records in a campaign folder.
+inline int countRecords(const std::filesystem::path& out) {
+  int count = 0;
+  if (!std::filesystem::exists(out / "runs")) return 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out / "runs"))
+    if (std::filesystem::exists(entry.path() / "run.json")) ++count;
+  return count;
+}
+
+// An analytic campaign: Q = c V^a W^b over velocity levels, command model (tests/study/models).
+inline nlohmann::json analyticDesign(const std::vector<double>& velocities, double a, double b,
+                                     const nlohmann::json& model_switches = nlohmann::json::object()) {
+  nlohmann::json model = {{"c", 1.5}, {"a", a}, {"b", b}};
+  model.update(model_switches);
+  return {{"kind", "oat"},
+          {"name", "analytic"},
+          {"model", {{"type", "command"}, {"argv", {CRATER_ANALYTIC_MODEL}}}},
+          {"base_document", {{"inputs", {{"V", 1000.0}, {"W", 2.0}}}, {"model", model}}},
+          {"factors", {{{"name", "velocity"}, {"pointer", "/inputs/V"}, {"levels", velocities}}}},
+          {"parameters", {{{"name", "velocity"}, {"label", "V"}, {"pointer", "/inputs/V"}},
+                          {{"name", "thickness"}, {"label", "W"}, {"pointer", "/inputs/W"}}}},
+          {"outputs", {{{"metric", "q"}, {"label", "Q"}}, "linear", "zero"}}};
+}
+
+}  // namespace crater::test
