@@ -18,6 +18,7 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
   const double eta2h2 = settings.eta2 * h * h;
   const double inverse_w_d = kArtificialStress ? 1.0 / kernel.value(settings.spacing) : 0.0;
   const std::int32_t* neighbour = view.neighbours->neighbours();
+  const double min_r2 = 1e-12 * h * h;  // two particles on one spot: no division by zero
   long pairs = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : pairs)
   for (std::size_t a = begin; a < end; ++a) {
@@ -35,29 +36,28 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
       const double dx = xa.x() - view.position[b].x();
       const double dy = xa.y() - view.position[b].y();
       const double r2 = dx * dx + dy * dy;
-      if (r2 >= support2) continue;
+      if (r2 >= support2) continue;  // a Verlet-skin candidate (well predicted: cheaper than computing it)
       ++pairs;
-      const double r = std::sqrt(r2);
+      const double r = std::sqrt(std::max(r2, min_r2));
       const double f = kernel.derivativeOverR(r);
       const double gx = f * dx, gy = f * dy;  // grad_a W_ab
       const double dvx = va.x() - view.velocity[b].x();
       const double dvy = va.y() - view.velocity[b].y();
       const double m_b = view.mass[b];
+      const double rho_b = view.density[b];
       // Continuity: d rho_a / dt = sum_b m_b v_ab . grad_a W_ab.
       drho += m_b * (dvx * gx + dvy * gy);
       // Momentum bracket T_ab = sigma_a / rho_a^2 + sigma_b / rho_b^2 - Pi_ab I [+ (R_a + R_b) f^n].
       const Vec3& tb = view.stress_over_density2[b];
       double txx = ta[0] + tb[0], tyy = ta[1] + tb[1], txy = ta[2] + tb[2];
       if constexpr (kViscosity) {
-        const double vr = dvx * dx + dvy * dy;
-        if (vr < 0) {
-          const double mu = h * vr / (r2 + eta2h2);
-          const double cbar = 0.5 * (c_a + view.sound_speed[b]);
-          const double rhobar = 0.5 * (rho_a + view.density[b]);
-          const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) / rhobar;
-          txx -= pi_ab;
-          tyy -= pi_ab;
-        }
+        // Only approaching pairs (v_ab . r_ab < 0) feel it: mu = 0 otherwise, so Pi = 0, without a branch.
+        const double vr = std::min(dvx * dx + dvy * dy, 0.0);
+        const double mu = h * vr / (r2 + eta2h2);
+        const double cbar = 0.5 * (c_a + view.sound_speed[b]);
+        const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) * 2.0 / (rho_a + rho_b);
+        txx -= pi_ab;
+        tyy -= pi_ab;
       }
       double w = 0;
       if constexpr (kArtificialStress || kXsph) w = kernel.value(r);
@@ -81,14 +81,14 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
       de -= 0.5 * m_b * (dvx * fx + dvy * fy);
       if constexpr (kGradient) {
         // (grad v)_a = sum_b (m_b / rho_b) (v_b - v_a) (x) grad_a W_ab.
-        const double volume = m_b / view.density[b];
+        const double volume = m_b / rho_b;
         lxx -= volume * dvx * gx;
         lxy -= volume * dvx * gy;
         lyx -= volume * dvy * gx;
         lyy -= volume * dvy * gy;
       }
       if constexpr (kXsph) {
-        const double weight = m_b * w / (0.5 * (rho_a + view.density[b]));
+        const double weight = 2.0 * m_b * w / (rho_a + rho_b);
         sx -= weight * dvx;
         sy -= weight * dvy;
       }

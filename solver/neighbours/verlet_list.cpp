@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "solver/neighbours/verlet_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 #include "solver/neighbours/cell_list.hpp"
@@ -13,27 +15,35 @@ void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
   const double radius2 = radius * radius;
   const CellGrid grid = buildCellGrid(positions.data(), n, radius);
   offsets_.assign(n + 1, 0);
-  // Two passes (count, then fill) keep the CSR layout and the neighbour order thread-independent.
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t count = 0;
-    const Eigen::Vector2d& xi = positions[i];
-    grid.forEachCandidate(xi, [&](std::int32_t j) {
-      if (static_cast<std::size_t>(j) != i && (xi - positions[static_cast<std::size_t>(j)]).squaredNorm() < radius2) ++count;
-    });
-    offsets_[i + 1] = count;
+  // One pass: each thread fills its own buffer for a contiguous block of particles; the blocks
+  // are then concatenated in order, so the CSR layout never depends on the thread count.
+  std::vector<std::size_t> block_begin;
+#pragma omp parallel
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+    {
+      buffers_.resize(threads);
+      block_begin.resize(threads + 1);
+      for (std::size_t t = 0; t <= threads; ++t) block_begin[t] = n * t / threads;
+    }
+    auto& buffer = buffers_[thread];
+    buffer.clear();
+    for (std::size_t i = block_begin[thread]; i < block_begin[thread + 1]; ++i) {
+      const std::size_t before = buffer.size();
+      const Eigen::Vector2d& xi = positions[i];
+      grid.forEachCandidate(xi, [&](std::int32_t j) {
+        if (static_cast<std::size_t>(j) != i && (xi - positions[static_cast<std::size_t>(j)]).squaredNorm() < radius2)
+          buffer.push_back(j);
+      });
+      offsets_[i + 1] = static_cast<std::int32_t>(buffer.size() - before);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   neighbours_.resize(static_cast<std::size_t>(offsets_[n]));
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int32_t slot = offsets_[i];
-    const Eigen::Vector2d& xi = positions[i];
-    grid.forEachCandidate(xi, [&](std::int32_t j) {
-      if (static_cast<std::size_t>(j) != i && (xi - positions[static_cast<std::size_t>(j)]).squaredNorm() < radius2)
-        neighbours_[static_cast<std::size_t>(slot++)] = j;
-    });
-  }
+  for (std::size_t t = 0; t + 1 < block_begin.size(); ++t)
+    std::copy(buffers_[t].begin(), buffers_[t].end(), neighbours_.begin() + offsets_[block_begin[t]]);
   reference_ = positions;
   ++builds_;
 }

@@ -30,6 +30,7 @@ class VerletList {
   std::vector<std::int32_t> offsets_{0};
   std::vector<std::int32_t> neighbours_;
   std::vector<Eigen::Vector2d> reference_;  // positions at the last build
+  std::vector<std::vector<std::int32_t>> buffers_;  // one per thread, kept between builds
   long builds_ = 0;
 };
 

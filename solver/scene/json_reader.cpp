@@ -53,6 +53,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
+  for (const auto& candidate : candidates)  // an abbreviation: "eps" for "epsilon"
+    if (word.size() >= 2 && candidate.size() > word.size() && candidate.compare(0, word.size(), word) == 0) return candidate;
   std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& candidate : candidates) {
     const std::size_t distance = editDistance(word, candidate);

@@ -36,9 +36,8 @@ void inlineMaterials(nlohmann::json& document, const std::filesystem::path& libr
   nlohmann::json inline_materials = document.value("materials", nlohmann::json::object());
   if (!inline_materials.is_object()) throw InputError(file, "/materials", "expected an object of materials by name");
   nlohmann::json used = nlohmann::json::object();
-  if (!document.contains("bodies") || !document["bodies"].is_array()) return;  // parseScene reports it
-  const auto& bodies = document["bodies"];
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
+  const nlohmann::json bodies = document.value("bodies", nlohmann::json::array());  // parseScene reports a bad one
+  for (std::size_t i = 0; bodies.is_array() && i < bodies.size(); ++i) {
     if (!bodies[i].is_object() || !bodies[i].contains("material") || !bodies[i]["material"].is_string()) continue;
     const std::string name = bodies[i]["material"].get<std::string>();
     if (used.contains(name)) continue;

@@ -291,7 +291,8 @@ int runCampaign(const CampaignOptions& options) {
         else if (record->value("status", std::string()) != "completed") ++failed;
       }
       if (stopFlag().load() || missing > 0) {
-        std::cerr << "crater: stopped" << (stopSignal() ? " by signal " + std::to_string(stopSignal()) : std::string())
+        std::cerr << "crater: " << (stopFlag().load() ? "stopped" + (stopSignal() ? " by signal " + std::to_string(stopSignal()) : std::string())
+                                                      : std::string("error: some runs could not be recorded (see above)"))
                   << ": " << hashes.size() - missing << " of " << hashes.size() << " runs recorded; continue with `crater study resume "
                   << setup->out.string() << "`\n";
         code = stopSignal() ? 128 + stopSignal() : 1;

@@ -24,7 +24,8 @@ void addSimulateCommand(CLI::App& app, Action& action) {
   command->add_option("scene", options->scene, "Scene file (JSON, units on every number)")->required();
   command->add_option("--set", options->overrides,
                       "Override a value by JSON pointer before validation, e.g. /bodies/0/velocity/value/0=1000 "
-                      "or /bodies/0/material=lead (repeatable)");
+                      "or /bodies/0/material=lead (repeatable)")
+      ->allow_extra_args(false);
   command->add_option("--out", options->out, "Output folder for run.json, snapshots.h5, snapshots.xdmf")->required();
   command->add_option("--threads", options->threads, "OpenMP threads for this run (default: all cores)")
       ->check(CLI::NonNegativeNumber);

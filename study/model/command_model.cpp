@@ -66,6 +66,7 @@ class CommandModel final : public Model {
       // Child: die with the campaign (a SIGKILLed campaign must not leave models writing behind it).
       prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (getppid() != parent) _exit(126);
+      setpgid(0, 0);  // a terminal's Ctrl-C reaches the campaign, which then stops the model itself
       if (chdir(dir_text.c_str()) != 0) _exit(126);
       const int log_fd = open(log_text.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
       const int null_fd = open("/dev/null", O_RDONLY);
@@ -101,7 +102,25 @@ class CommandModel final : public Model {
     }
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
 
-    if (WIFSIGNALED(status)) return failed("model killed by signal " + std::to_string(WTERMSIG(status)), wall);
+    if (WIFSIGNALED(status)) {
+      // mpirun, Slurm and a terminal signal the whole job: a model stopped with us is interrupted, not failed.
+      const int signal_number = WTERMSIG(status);
+      if (context.stop != nullptr && (signal_number == SIGTERM || signal_number == SIGINT || signal_number == SIGHUP)) {
+        const auto deadline = Clock::now() + std::chrono::milliseconds(500);
+        while (!context.stop->load() && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (context.stop->load()) {
+          RunOutcome outcome;
+          outcome.status = RunStatus::interrupted;
+          return outcome;
+        }
+      }
+      return failed("model killed by signal " + std::to_string(signal_number), wall);
+    }
+    if (context.stop != nullptr && context.stop->load() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+      RunOutcome outcome;  // a model that gave up because the campaign is stopping
+      outcome.status = RunStatus::interrupted;
+      return outcome;
+    }
     if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
       const int code = WEXITSTATUS(status);
       return failed("model exited with code " + std::to_string(code) +

@@ -118,6 +118,7 @@ int diffReports(const fs::path& report_path, const fs::path& reference_path, con
   DiffState state;
   state.options = options;
   state.table.header({"result", "base point", "value", "ours", "reference", "abs dev", "rel dev", "note"});
+  state.table.freeLastColumn();
   std::vector<std::string> points_only_in_report;
   const json& ours_points = report["base_points"];
   std::vector<bool> matched(ours_points.size(), false);

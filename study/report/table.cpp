@@ -23,16 +23,20 @@ std::string TextTable::str() const {
   for (const auto& r : rows_) measure(r);
   std::ostringstream out;
   auto line = [&](const std::vector<std::string>& cells) {
+    std::string text;
     for (std::size_t i = 0; i < widths.size(); ++i) {
       const std::string cell = i < cells.size() ? cells[i] : "";
-      const std::string pad(widths[i] - cell.size(), ' ');
-      out << (i == 0 ? "" : "  ") << (i == 0 ? cell + pad : pad + cell);
+      const bool free = free_last_ && i + 1 == widths.size();
+      const std::string pad(free ? 0 : widths[i] - cell.size(), ' ');
+      text += (i == 0 ? "" : "  ") + (i == 0 || free ? cell + pad : pad + cell);
     }
-    out << "\n";
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out << text << "\n";
   };
   out << title_ << "\n";
   std::size_t total = 0;
-  for (std::size_t w : widths) total += w + 2;
+  for (std::size_t i = 0; i < widths.size(); ++i)
+    if (!(free_last_ && i + 1 == widths.size())) total += widths[i] + 2;
   if (!header_.empty()) {
     line(header_);
     out << std::string(total > 2 ? total - 2 : 0, '-') << "\n";

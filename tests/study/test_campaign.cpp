@@ -85,7 +85,7 @@ TEST_CASE("an analytic model Q = c V^a W^b gives EI close to a and b and PC = a^
   CHECK(readJson(dir / "out/runs" / hash / "params.json")["parameters"]["velocity"].get<double>() == 300);
 }
 
-TEST_CASE("failed runs are recorded, indices degrade or become null with reasons, the campaign goes on", "[study][campaign]") {
+TEST_CASE("failed runs are recorded and indices degrade or become null with reasons while the campaign goes on", "[study][campaign]") {
   const fs::path dir = scratch("failures");
   SECTION("one side fails: degraded one-sided slope") {
     // V = 3100 * 1.05 = 3255 fails; 2945 and every run at 1000 m/s succeed.
@@ -231,7 +231,7 @@ TEST_CASE("a second campaign on a folder in use is refused", "[study][campaign]"
   waitExit(pid);
 }
 
-TEST_CASE("study diff: values, summary and exit codes 0 / 1 / 2", "[study][diff]") {
+TEST_CASE("study diff prints values and a summary with exit codes 0 1 2", "[study][diff]") {
   const fs::path dir = scratch("diff");
   const fs::path design = writeDesign(dir, analyticDesign({300.0, 1000.0}, 1.2, 0.3));
   REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()) + " --no-plot",
@@ -273,7 +273,7 @@ TEST_CASE("the paper reference diffs against a paper-shaped report", "[study][di
   const std::string reference = quoted(std::string(CRATER_SOURCE_DIR) + "/results/reference/paper2012.json");
   const fs::path dir = scratch("paper-diff");
   CHECK(runCrater("study diff " + reference + " " + reference, dir / "self.log") == 0);
-  CHECK(readText(dir / "self.log").find("84 compared, 84 pass") != std::string::npos);
+  CHECK(readText(dir / "self.log").find("108 compared, 108 pass") != std::string::npos);
 }
 
 TEST_CASE("study commands have --help and reject bad input with exit code 2", "[study][cli]") {

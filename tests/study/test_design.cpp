@@ -21,7 +21,7 @@ Design fromJson(const json& design, const std::string& name = "design.json") {
 
 std::string errorOf(const json& design) {
   try {
-    fromJson(design);
+    expandDesign(fromJson(design));
   } catch (const crater::InputError& error) {
     return error.what();
   }
@@ -84,7 +84,7 @@ TEST_CASE("an integer level and the same computed double are one run", "[study][
   CHECK(plan.runs[2].hash == plan.runs[5].hash);
 }
 
-TEST_CASE("run names depend on the resolved input and the model, not on labels", "[study][design]") {
+TEST_CASE("run names depend on the resolved input and the model but not on labels", "[study][design]") {
   json a = crater::test::analyticDesign({1000.0}, 1, 1);
   json b = a;
   b["parameters"][0]["label"] = "velocity!";
@@ -96,7 +96,7 @@ TEST_CASE("run names depend on the resolved input and the model, not on labels",
   CHECK(expandDesign(fromJson(c, "c.json")).runs[0].hash != plan_a.runs[0].hash);
 }
 
-TEST_CASE("design errors name the file, the JSON path and the problem", "[study][design][badinput]") {
+TEST_CASE("design errors name the file and the JSON path and the problem", "[study][design][badinput]") {
   const json good = crater::test::analyticDesign({1000.0}, 1, 1);
   REQUIRE(errorOf(good).empty());
   json typo = good;

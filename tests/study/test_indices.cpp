@@ -16,7 +16,7 @@ Observation have(double value) { return {value, ""}; }
 Observation none(const std::string& why) { return {std::nullopt, why}; }
 }  // namespace
 
-TEST_CASE("SI, EI, slopes and non-linearity match a hand computation", "[study][indices]") {
+TEST_CASE("SI EI slopes and non-linearity match a hand computation", "[study][indices]") {
   // Q0 = 10, QL = 9, QH = 11.5 at P0 = 100, PL = 95, PH = 105:
   // slope_low = (10 - 9) / 5 = 0.2, slope_high = (11.5 - 10) / 5 = 0.3, SI = 0.25, EI = 0.25 * 100 / 10 = 2.5.
   const LocalIndex index = localIndex(have(10), have(9), have(11.5), 100, 95, 105);
@@ -55,7 +55,7 @@ TEST_CASE("the percentile variance mapping is GSL's normal quantile", "[study][i
   CHECK(inputVariance(95, 105, 3.3) == Approx(std::pow(10 / 3.3, 2)));
 }
 
-TEST_CASE("a missing side gives the one-sided slope, flagged degraded", "[study][indices]") {
+TEST_CASE("a missing side gives the one-sided slope flagged degraded", "[study][indices]") {
   const LocalIndex index = localIndex(have(10), none("run failed"), have(11.5), 100, 95, 105);
   REQUIRE(index.SI);
   CHECK(*index.SI == Approx(0.3));

@@ -10,7 +10,7 @@
 using namespace crater::study;
 using nlohmann::json;
 
-TEST_CASE("a sealed record opens; truncated or edited ones do not", "[study][store]") {
+TEST_CASE("a sealed record opens but a truncated or edited one does not", "[study][store]") {
   const json record = {{"status", "completed"}, {"metrics", {{"q", 1.25}, {"r", 1e-300}}}};
   const std::string text = sealRecord(record);
   const auto opened = openSealedRecord(text);

@@ -11,6 +11,8 @@ class TextTable {
   explicit TextTable(std::string title) : title_(std::move(title)) {}
   void header(std::vector<std::string> cells) { header_ = std::move(cells); }
   void row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
+  // The last column is free text: left-aligned, not padded, not counted in the rule's width.
+  void freeLastColumn() { free_last_ = true; }
   // First column left-aligned, the others right-aligned.
   std::string str() const;
 
@@ -18,6 +20,7 @@ class TextTable {
   std::string title_;
   std::vector<std::string> header_;
   std::vector<std::vector<std::string>> rows_;
+  bool free_last_ = false;
 };
 
 // "%.{digits}f", or "-" for a missing value.
