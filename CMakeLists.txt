@@ -34,6 +34,13 @@ if(CRATER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The solver revision names run records (study hashes), so a changed solver never reuses old runs.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE CRATER_REVISION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CRATER_REVISION)
+  set(CRATER_REVISION "unknown")
+endif()
 configure_file(include/crater/version.hpp.in ${PROJECT_BINARY_DIR}/generated/crater/version.hpp @ONLY)
 
 # One library holds the solver and the study engine; the tests link it, the CLI is a thin layer.

@@ -82,6 +82,7 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
   RunResult result;
   nlohmann::json& record = result.record;
   record["crater_version"] = kVersion;
+  record["crater_revision"] = kRevision;
   record["scene"] = scene.document;
   record["scene_hash"] = scene.hash;
   record["threads"] = threads;

@@ -48,10 +48,14 @@ class MieGruneisenEffect final : public Effect {
 
 std::unique_ptr<Effect> makeMieGruneisen(const Scene& scene, const nlohmann::json& parameters, const std::string& path) {
   ObjectReader reader(parameters, scene.file, path);
-  reader.finish();  // no parameters: the constants come from each body's material
+  // The constants come from each body's material; the only choice is the form of the relation.
+  const std::string form = reader.string("form", "hugoniot");
+  if (form != "hugoniot" && form != "paper")
+    reader.fail("form", "expected \"hugoniot\" (p = pH + Gamma0 rho0 (e - eH)) or \"paper\" ((1 - Gamma0 mu/2) pH + Gamma0 rho0 e)");
+  reader.finish();
   std::vector<MieGruneisenParameters> materials;
   for (const auto& m : scene.materials)
-    materials.push_back({m.density, m.bulk_sound_speed, m.hugoniot_slope, m.gruneisen_gamma});
+    materials.push_back({m.density, m.bulk_sound_speed, m.hugoniot_slope, m.gruneisen_gamma, form == "paper"});
   return std::make_unique<MieGruneisenEffect>(std::move(materials));
 }
 

@@ -2,7 +2,12 @@
 // Mie-Grueneisen equation of state with a linear Us-up Hugoniot (physics.md section 3):
 //   mu = rho/rho0 - 1; pH = a0 mu + b0 mu^2 + c0' mu^3 (mu > 0), a0 mu (mu <= 0);
 //   a0 = rho0 c0^2, b0 = a0 (1 + 2(s-1)), c0' = a0 (2(s-1) + 3(s-1)^2);
-//   p = (1 - Gamma0 mu / 2) pH + Gamma0 rho0 e.
+//   form "paper":  p = (1 - Gamma0 mu / 2) pH + Gamma0 rho0 e (physics.md, the paper's form);
+//   form "hugoniot" (default): p = pH + Gamma0 rho0 (e - eH), eH = pH mu / (2 rho0 (1 + mu)),
+//     i.e. p = (1 - Gamma0 mu / (2 (1 + mu))) pH + Gamma0 rho0 e: the Mie-Grueneisen relation with
+//     Gamma rho = Gamma0 rho0 taken exactly, so p(rho_H, e_H) = pH. The paper's factor is its
+//     first-order expansion; it misses its own Hugoniot by 6 % at 3.1 km/s in aluminium and turns
+//     negative (an unstable cold curve) at mu = 2 / Gamma0, which lead (Gamma0 = 2.74) reaches.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -14,6 +19,7 @@ struct MieGruneisenParameters {
   double bulk_sound_speed;    // c0, m/s
   double hugoniot_slope;      // s
   double gruneisen_gamma;     // Gamma0
+  bool paper_form = false;    // true: (1 - Gamma0 mu / 2) pH + Gamma0 rho0 e
 };
 
 struct EosState {
@@ -31,10 +37,13 @@ inline EosState mieGruneisen(const MieGruneisenParameters& m, double density, do
   const double p_h = mu > 0 ? mu * (a0 + mu * (b0 + mu * c0)) : a0 * mu;
   const double dp_h_dmu = mu > 0 ? a0 + mu * (2.0 * b0 + 3.0 * mu * c0) : a0;
   const double g = m.gruneisen_gamma;
-  const double pressure = (1.0 - 0.5 * g * mu) * p_h + g * rho0 * specific_energy;
+  // Reference-curve factor f(mu) and its derivative.
+  const double factor = m.paper_form ? 1.0 - 0.5 * g * mu : 1.0 - 0.5 * g * mu / (1.0 + mu);
+  const double dfactor = m.paper_form ? -0.5 * g : -0.5 * g / ((1.0 + mu) * (1.0 + mu));
+  const double pressure = factor * p_h + g * rho0 * specific_energy;
   // c^2 = dp/drho|_e + (p / rho^2) dp/de, floored at c0^2 so that tension never gives a zero or
   // imaginary speed (the time step and the viscosity stay conservative).
-  const double dp_drho = ((1.0 - 0.5 * g * mu) * dp_h_dmu - 0.5 * g * p_h) / rho0;
+  const double dp_drho = (factor * dp_h_dmu + dfactor * p_h) / rho0;
   const double c2 = dp_drho + pressure / (density * density) * g * rho0;
   const double c0_2 = m.bulk_sound_speed * m.bulk_sound_speed;
   return {pressure, std::sqrt(std::max(c2, c0_2))};

@@ -9,7 +9,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"crater: 2-D SPH impact of a disc on a thin plate, and sensitivity studies over it"};
-  app.set_version_flag("--version", std::string("crater ") + crater::kVersion);
+  app.set_version_flag("--version", std::string("crater ") + crater::kVersion + " (" + crater::kRevision + ")");
   app.require_subcommand(1);
   crater::cli::Action action;
   crater::cli::addSimulateCommand(app, action);

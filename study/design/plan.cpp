@@ -64,7 +64,7 @@ json canonicalNumbers(json value) {
 
 std::string runHash(const Design& design, const json& document) {
   // The solver version is part of the name: a new solver never reuses an old record.
-  return jsonHash({{"document", canonicalNumbers(document)}, {"model", design.model.identity()}, {"solver_version", kVersion}});
+  return jsonHash({{"document", canonicalNumbers(document)}, {"model", design.model.identity()}, {"solver_version", kVersion}, {"solver_revision", kRevision}});
 }
 
 Plan expandDesign(const Design& design) {

@@ -2,6 +2,7 @@
 // The bad-input corpus: every malformed scene under scenes/ must give exit code 2, one line on
 // stderr naming the file, the JSON path and the problem (cases.json), no output folder, no crash.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -13,6 +14,13 @@ namespace fs = std::filesystem;
 
 namespace {
 const fs::path kHere = fs::path(CRATER_SOURCE_DIR) / "tests/badinput";
+
+// A scratch folder of this test case's own: ctest runs the cases of this file side by side.
+fs::path scratchFor(const std::string& test) {
+  const fs::path scratch = fs::temp_directory_path() / ("crater-badinput-" + test + "-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  return scratch;
+}
 
 struct Outcome {
   int exit_code;
@@ -33,8 +41,7 @@ Outcome runCrater(const std::string& arguments, const fs::path& scratch) {
 TEST_CASE("every malformed scene fails with exit code 2 and one precise line", "[badinput]") {
   const auto cases = nlohmann::json::parse(std::ifstream(kHere / "cases.json"));
   REQUIRE(cases.size() >= 30);
-  const fs::path scratch = fs::temp_directory_path() / "crater-badinput";
-  fs::create_directories(scratch);
+  const fs::path scratch = scratchFor("corpus");
   for (const auto& item : cases.items()) {
     const fs::path scene = kHere / "scenes" / (item.key() + ".json");
     REQUIRE(fs::exists(scene));
@@ -50,8 +57,7 @@ TEST_CASE("every malformed scene fails with exit code 2 and one precise line", "
 }
 
 TEST_CASE("bad --set overrides fail with exit code 2", "[badinput]") {
-  const fs::path scratch = fs::temp_directory_path() / "crater-badinput";
-  fs::create_directories(scratch);
+  const fs::path scratch = scratchFor("set");
   const std::string scene = (fs::path(CRATER_SOURCE_DIR) / "designs/scenes/sphere-plate.json").string();
   struct Case {
     std::string set, expect;
@@ -71,8 +77,7 @@ TEST_CASE("bad --set overrides fail with exit code 2", "[badinput]") {
 }
 
 TEST_CASE("crater --help, --version and simulate --help work", "[badinput]") {
-  const fs::path scratch = fs::temp_directory_path() / "crater-badinput";
-  fs::create_directories(scratch);
+  const fs::path scratch = scratchFor("help");
   CHECK(runCrater("--help", scratch).exit_code == 0);
   CHECK(runCrater("--version", scratch).exit_code == 0);
   CHECK(runCrater("simulate --help", scratch).exit_code == 0);

@@ -63,7 +63,7 @@ TEST_CASE("the shipped scene loads into SI", "[parsing]") {
   CHECK_FALSE(scene.document.contains("materials_file"));
 }
 
-TEST_CASE("--set overrides numbers and material names before validation", "[parsing]") {
+TEST_CASE("overrides (--set) change numbers and material names before validation", "[parsing]") {
   const Scene scene = loadScene(kScene, {parseOverride("/bodies/0/velocity/value/0=1000"),
                                           parseOverride("/bodies/0/material=lead")});
   CHECK(scene.bodies[0].velocity.x() == Approx(1000));
