@@ -18,7 +18,8 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
   const double eta2h2 = settings.eta2 * h * h;
   const double inverse_w_d = kArtificialStress ? 1.0 / kernel.value(settings.spacing) : 0.0;
   const std::int32_t* neighbour = view.neighbours->neighbours();
-  const double min_r2 = 1e-12 * h * h;  // two particles on one spot: no division by zero
+  const double min_r2 = 1e-12 * h * h;
+  const double inverse_h = 1.0 / h;  // two particles on one spot: no division by zero
   long pairs = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : pairs)
   for (std::size_t a = begin; a < end; ++a) {
@@ -39,12 +40,13 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
       if (r2 >= support2) continue;  // a Verlet-skin candidate (well predicted: cheaper than computing it)
       ++pairs;
       const double r = std::sqrt(std::max(r2, min_r2));
-      const double f = kernel.derivativeOverR(r);
-      const double gx = f * dx, gy = f * dy;  // grad_a W_ab
+      const CubicSpline::Pair w_ab = kernel.pair(r, inverse_h);
+      const double gx = w_ab.derivative_over_r * dx, gy = w_ab.derivative_over_r * dy;  // grad_a W_ab
       const double dvx = va.x() - view.velocity[b].x();
       const double dvy = va.y() - view.velocity[b].y();
       const double m_b = view.mass[b];
       const double rho_b = view.density[b];
+      const double inverse_rhobar = 2.0 / (rho_a + rho_b);
       // Continuity: d rho_a / dt = sum_b m_b v_ab . grad_a W_ab.
       drho += m_b * (dvx * gx + dvy * gy);
       // Momentum bracket T_ab = sigma_a / rho_a^2 + sigma_b / rho_b^2 - Pi_ab I [+ (R_a + R_b) f^n].
@@ -55,12 +57,11 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
         const double vr = std::min(dvx * dx + dvy * dy, 0.0);
         const double mu = h * vr / (r2 + eta2h2);
         const double cbar = 0.5 * (c_a + view.sound_speed[b]);
-        const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) * 2.0 / (rho_a + rho_b);
+        const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) * inverse_rhobar;
         txx -= pi_ab;
         tyy -= pi_ab;
       }
-      double w = 0;
-      if constexpr (kArtificialStress || kXsph) w = kernel.value(r);
+      const double w = w_ab.value;
       if constexpr (kArtificialStress) {
         const double ratio = w * inverse_w_d;
         double fn = ratio;
@@ -88,7 +89,7 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
         lyy -= volume * dvy * gy;
       }
       if constexpr (kXsph) {
-        const double weight = 2.0 * m_b * w / (rho_a + rho_b);
+        const double weight = m_b * w * inverse_rhobar;
         sx -= weight * dvx;
         sy -= weight * dvy;
       }

@@ -14,6 +14,20 @@ struct CubicSpline {
 
   double support() const { return 2.0 * h; }
 
+  // W and (dW/dr)/r together, for the pair loop: one s = r/h, one branch, one division.
+  struct Pair {
+    double value, derivative_over_r;
+  };
+  Pair pair(double r, double inverse_h) const {
+    const double s = r * inverse_h;
+    if (s < 1.0) {
+      const double s2 = s * s;
+      return {sigma * (1.0 - 1.5 * s2 + 0.75 * s2 * s), sigma * inverse_h * inverse_h * (-3.0 + 2.25 * s)};
+    }
+    const double t = 2.0 - s;
+    return {sigma * 0.25 * t * t * t, -sigma * 0.75 * t * t * inverse_h / r};
+  }
+
   // W(r, h): w(s) = 1 - 1.5 s^2 + 0.75 s^3 (s < 1), 0.25 (2 - s)^3 (1 <= s < 2), 0 beyond.
   double value(double r) const {
     const double s = r / h;

@@ -28,7 +28,10 @@ void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
       block_begin.resize(threads + 1);
       for (std::size_t t = 0; t <= threads; ++t) block_begin[t] = n * t / threads;
     }
-    auto& buffer = buffers_[thread];
+    // A thread-local vector (swapped in and out): push_back on vectors that sit side by side in
+    // buffers_ would share one cache line between the threads.
+    std::vector<std::int32_t> buffer;
+    buffer.swap(buffers_[thread]);
     buffer.clear();
     for (std::size_t i = block_begin[thread]; i < block_begin[thread + 1]; ++i) {
       const std::size_t before = buffer.size();
@@ -39,6 +42,7 @@ void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
       });
       offsets_[i + 1] = static_cast<std::int32_t>(buffer.size() - before);
     }
+    buffers_[thread].swap(buffer);
   }
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
   neighbours_.resize(static_cast<std::size_t>(offsets_[n]));

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   crater::cli::Action action;
   crater::cli::addSimulateCommand(app, action);
   crater::cli::addStudyCommand(app, action);
+  crater::cli::addSummaryCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

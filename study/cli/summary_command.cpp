@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// `crater summary RUN_DIR... [--reference REPORT]`: one markdown row per run (metrics,
+// conservation, cost), with the reference report's values beside ours when given.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "crater/errors.hpp"
+#include "crater/json_reader.hpp"
+#include "study/cli/commands.hpp"
+
+namespace crater::cli {
+namespace {
+
+// The reference base point whose factors match this run's material and impact speed.
+const nlohmann::json* referenceFor(const nlohmann::json& reference, const std::string& material, double speed) {
+  if (!reference.contains("base_points")) return nullptr;
+  for (const auto& point : reference["base_points"]) {
+    const auto& factors = point.value("factors", nlohmann::json::object());
+    if (factors.value("material", "") == material && factors.contains("velocity") &&
+        std::abs(factors["velocity"].get<double>() - speed) < 1e-9)
+      return &point;
+  }
+  return nullptr;
+}
+
+std::string number(const nlohmann::json& value, const char* format) {
+  if (!value.is_number()) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value.get<double>());
+  return buffer;
+}
+
+}  // namespace
+
+void addSummaryCommand(CLI::App& app, Action& action) {
+  auto runs = std::make_shared<std::vector<std::string>>();
+  auto reference_path = std::make_shared<std::string>();
+  auto* command = app.add_subcommand("summary", "Print a markdown table of finished runs (metrics, conservation, cost)");
+  command->add_option("runs", *runs, "Run folders (each holding run.json)")->required();
+  command->add_option("--reference", *reference_path, "A report in the study schema (e.g. results/reference/paper2012.json) "
+                                                     "whose Q0 values are shown beside ours");
+  command->callback([runs, reference_path, &action] {
+    action = [runs, reference_path] {
+      nlohmann::json reference;
+      if (!reference_path->empty()) reference = readJsonFile(*reference_path);
+      std::cout << "| run | material | v (m/s) | particles | steps | wall (s) | threads | crater (mm) | long. diam. (mm) | "
+                   "penetration (mm) | energy err | momentum err | status |\n"
+                << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto& dir : *runs) {
+        const auto path = std::filesystem::path(dir) / "run.json";
+        if (!std::filesystem::exists(path)) throw InputError(path.string(), "", "no run.json in this folder");
+        const nlohmann::json run = readJsonFile(path);
+        const auto& body = run["scene"]["bodies"][0];
+        const std::string material = body["material"].get<std::string>();
+        const double speed = body["velocity"]["value"][0].get<double>();
+        const nlohmann::json* ref = reference.is_null() ? nullptr : referenceFor(reference, material, speed);
+        const auto metric = [&](const char* name) {
+          std::string cell = number(run["metrics"][name], "%.2f");
+          if (ref && (*ref)["outputs"].contains(name)) cell += " (" + number((*ref)["outputs"][name]["Q0"], "%.2f") + ")";
+          return cell;
+        };
+        std::cout << "| " << std::filesystem::path(dir).filename().string() << " | " << material << " | " << speed << " | "
+                  << run["particles"]["total"] << " | " << run["steps"] << " | " << number(run["wall_time_s"], "%.1f") << " | "
+                  << run["threads"] << " | " << metric("crater_diameter_mm") << " | " << metric("longitudinal_diameter_mm")
+                  << " | " << metric("penetration_mm") << " | " << number(run["diagnostics"]["energy_error_rel"], "%.1e")
+                  << " | " << number(run["diagnostics"]["momentum_error_rel"], "%.1e") << " | "
+                  << run["status"].get<std::string>() << " |\n";
+      }
+      if (!reference.is_null()) std::cout << "\nIn brackets: the reference (" << *reference_path << ").\n";
+      return 0;
+    };
+  });
+}
+
+}  // namespace crater::cli
