@@ -11,5 +11,6 @@ using Action = std::function<int()>;  // returns the process exit code
 void addSimulateCommand(CLI::App& app, Action& action);
 void addStudyCommand(CLI::App& app, Action& action);
 void addSummaryCommand(CLI::App& app, Action& action);
+void addPlotCommand(CLI::App& app, Action& action);
 
 }  // namespace crater::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   crater::cli::addSimulateCommand(app, action);
   crater::cli::addStudyCommand(app, action);
   crater::cli::addSummaryCommand(app, action);
+  crater::cli::addPlotCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,8 @@
 #pragma once
 #include <filesystem>
 #include <ostream>
+#include <string>
+#include <vector>
 
 namespace crater::study {
 
@@ -24,6 +26,13 @@ int runCampaign(const CampaignOptions& options);
 
 // `crater study status DIR`: done / running / failed / pending counts and the failed runs.
 int printStatus(const std::filesystem::path& out, std::ostream& stream);
+
+inline constexpr const char* kPython = "/usr/bin/python3";
+// The plot script `script` (e.g. "plot_snapshots.py"): $CRATER_PLOT_DIR, else plot/ in the first
+// ancestor of `hint`, the working directory or the executable that has it; empty when not found.
+std::filesystem::path findPlotScript(const std::string& script, const std::filesystem::path& hint);
+// Runs /usr/bin/python3 with `args`; returns its exit status (-1 when it could not be waited for).
+int runPython(std::vector<std::string> args);
 
 // Runs plot/plot_study.py on the report when Python is present; warnings only.
 void plotReport(const std::filesystem::path& report, const std::filesystem::path& design_file,
