@@ -18,6 +18,7 @@
 #include "solver/hydro/simulation.hpp"
 #include "solver/io/snapshot_writer.hpp"
 #include "solver/metrics/impact_metrics.hpp"
+#include "solver/metrics/mirror_symmetry.hpp"
 
 namespace crater {
 namespace {
@@ -177,6 +178,10 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
       measureImpact(store.get<VectorField>(fields::position), store.get<VectorField>(fields::initial_position),
                     store.get<IntField>(fields::body), geometryOf(scene));
 
+  const auto mirror = mirrorMismatch(store.get<VectorField>(fields::position), store.get<VectorField>(fields::initial_position),
+                                     geometryOf(scene).impact_y, scene.spacing);
+  record["symmetry"] = {{"mirror_symmetric_start", mirror.has_value()},
+                        {"mirror_mismatch_max_over_d", mirror ? nlohmann::json(*mirror) : nlohmann::json(nullptr)}};
   record["status"] = result.ok ? "completed" : (result.interrupted ? "interrupted" : "failed");
   if (!result.ok && !record.contains("failure")) record["failure"] = {{"message", result.failure}};
   nlohmann::json effects = nlohmann::json::array();

@@ -45,8 +45,8 @@ void addSummaryCommand(CLI::App& app, Action& action) {
       nlohmann::json reference;
       if (!reference_path->empty()) reference = readJsonFile(*reference_path);
       std::cout << "| run | material | v (m/s) | particles | steps | wall (s) | threads | crater (mm) | long. diam. (mm) | "
-                   "penetration (mm) | energy err | momentum err | status |\n"
-                << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                   "penetration (mm) | energy err | momentum err | mirror (d) | status |\n"
+                << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
       for (const auto& dir : *runs) {
         const auto path = std::filesystem::path(dir) / "run.json";
         if (!std::filesystem::exists(path)) throw InputError(path.string(), "", "no run.json in this folder");
@@ -65,9 +65,11 @@ void addSummaryCommand(CLI::App& app, Action& action) {
                   << run["threads"] << " | " << metric("crater_diameter_mm") << " | " << metric("longitudinal_diameter_mm")
                   << " | " << metric("penetration_mm") << " | " << number(run["diagnostics"]["energy_error_rel"], "%.1e")
                   << " | " << number(run["diagnostics"]["momentum_error_rel"], "%.1e") << " | "
-                  << run["status"].get<std::string>() << " |\n";
+                  << number(run.value("symmetry", nlohmann::json::object()).value("mirror_mismatch_max_over_d", nlohmann::json()), "%.1e")
+                  << " | " << run["status"].get<std::string>() << " |\n";
       }
-      if (!reference.is_null()) std::cout << "\nIn brackets: the reference (" << *reference_path << ").\n";
+      std::cout << "\nmirror (d): largest mismatch between mirror-image particles about the impact axis, in spacings.\n";
+      if (!reference.is_null()) std::cout << "In brackets: the reference (" << *reference_path << ").\n";
       return 0;
     };
   });

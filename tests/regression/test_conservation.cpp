@@ -42,6 +42,9 @@ TEST_CASE("linear momentum is conserved to round-off and energy to 1 % on a coar
   CHECK(diagnostics["momentum_error_rel"].get<double>() < 1e-12);
   CHECK(diagnostics["energy_error_rel"].get<double>() < 0.01);
   CHECK(diagnostics["mass_error_rel"].get<double>() == 0.0);
+  // The shipped scene is mirror-symmetric about the impact axis, and stays so to 1e-6 d at 8 us.
+  REQUIRE(result.record["symmetry"]["mirror_symmetric_start"].get<bool>());
+  CHECK(result.record["symmetry"]["mirror_mismatch_max_over_d"].get<double>() < 1e-6);
 }
 
 TEST_CASE("a symmetric impact stays symmetric about the impact axis", "[regression]") {
