@@ -330,7 +330,10 @@ def plot_pc(points, path, dpi, campaign=""):
                             fontsize="x-small", color="white" if k % 10 in (0, 3, 4) else "black")
                 bottom += pc
         ax.set_xticks(range(len(points)))
-        ax.set_xticklabels(labels, fontsize="small")
+        if len(points) > 6:  # many bars: one-line labels, turned upright so they do not overlap
+            ax.set_xticklabels([label.replace("\n", " ") for label in labels], fontsize="small", rotation=90)
+        else:
+            ax.set_xticklabels(labels, fontsize="small")
         ax.set_ylim(0, 105)
         ax.set_title(metric_title(points, metric))
         ax.grid(axis="y", alpha=0.3)
