@@ -16,7 +16,7 @@ namespace crater {
 namespace {
 
 // Verlet skin as a fraction of h: a larger skin means fewer rebuilds but more candidates per pass.
-constexpr double kSkinOverH = 0.4;
+constexpr double kSkinOverH = 0.6;
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
