@@ -20,3 +20,15 @@ add_test(NAME plot_real_run
           $<TARGET_FILE:crater> ${CMAKE_SOURCE_DIR}/designs/scenes/sphere-plate.json
           ${CMAKE_CURRENT_BINARY_DIR}/plot_real_run)
 set_tests_properties(plot_real_run PROPERTIES LABELS plot TIMEOUT 1800)
+
+# snapshots.xdmf opened by ParaView itself, where ParaView is installed (Debian: paraview and
+# python3-paraview; not part of setup.sh, it is large): registered only when pvbatch exists.
+if(EXISTS /usr/bin/pvbatch)
+  add_test(NAME xdmf_opens_in_paraview
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_paraview.sh ${CMAKE_CURRENT_BINARY_DIR}/xdmf_run
+            $<TARGET_FILE:crater> ${CMAKE_SOURCE_DIR}/designs/scenes/sphere-plate.json
+            ${CMAKE_CURRENT_SOURCE_DIR}/xdmf_paraview.py)
+  set_tests_properties(xdmf_opens_in_paraview PROPERTIES LABELS plot TIMEOUT 300)
+else()
+  message(STATUS "xdmf_opens_in_paraview skipped: /usr/bin/pvbatch not found (apt-get install paraview python3-paraview)")
+endif()
