@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian 12 packages only), builds Crater, then runs what you ask for:
 #   bash setup.sh quick   the main job: the quick sensitivity campaign on 2 MPI ranks
-#   bash setup.sh test    every test (ctest, all labels)
+#   bash setup.sh test    every test (ctest, all labels), then unit/oracle/badinput under ASan+UBSan
 #   bash setup.sh build   build only
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -30,7 +30,11 @@ case "$what" in
   quick)
     mpirun --oversubscribe -np 2 build/crater study run designs/campaigns/quick.json --out results/quick ;;
   test)
-    ctest --test-dir build --output-on-failure ;;
+    ctest --test-dir build --output-on-failure
+    # The unit, oracle and bad-input tests once more under AddressSanitizer + UBSan (Debug build).
+    cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCRATER_SANITIZE=ON -DCRATER_NATIVE=OFF
+    cmake --build build-sanitize -j"$(nproc)" --target crater test_unit test_oracle test_badinput
+    ctest --test-dir build-sanitize -L "unit|oracle|badinput" --output-on-failure ;;
   *)
     echo "usage: bash setup.sh [build|quick|test]" >&2
     exit 2 ;;
