@@ -57,3 +57,14 @@ TEST_CASE("lattice sums: partition of unity and gradient consistency", "[kernel]
   CHECK(myy == Approx(1.0).epsilon(0.01));
   CHECK(std::abs(mxy) < 1e-12);
 }
+
+TEST_CASE("the pair loop's fused kernel evaluation equals W and (dW/dr)/r", "[kernel]") {
+  const CubicSpline kernel(0.15e-3);
+  const double inverse_h = 1.0 / kernel.h;
+  for (double s : {0.05, 0.5, 0.999, 1.0, 1.001, 1.5, 1.999}) {
+    const double r = s * kernel.h;
+    const CubicSpline::Pair pair = kernel.pair(r, inverse_h);
+    CHECK(pair.value == Approx(kernel.value(r)).epsilon(1e-13));
+    CHECK(pair.derivative_over_r == Approx(kernel.derivativeOverR(r)).epsilon(1e-13));
+  }
+}
