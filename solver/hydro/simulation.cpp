@@ -31,6 +31,15 @@ void Simulation::timed(const std::string& stage, Work&& work) {
   stage_seconds_[stage] += secondsSince(start);
 }
 
+template <class Work>
+void Simulation::forEachEffectTimed(Work&& work) {
+  for (const auto& effect : effects_) {
+    const auto start = std::chrono::steady_clock::now();
+    work(*effect);
+    effect->seconds += secondsSince(start);
+  }
+}
+
 Simulation::Simulation(const Scene& scene)
     : scene_(scene),
       kernel_(scene.smoothingLength()),
@@ -82,11 +91,7 @@ Simulation::Simulation(const Scene& scene)
 
 void Simulation::evaluateRates() {
   timed("neighbour_search", [&] { neighbours_.update(store_.vector(fields::position)); });
-  for (const auto& effect : effects_) {
-    const auto start = std::chrono::steady_clock::now();
-    effect->computeState(store_);
-    effect->seconds += secondsSince(start);
-  }
+  forEachEffectTimed([&](Effect& effect) { effect.computeState(store_); });
   timed("pair_forces", [&] {
     const auto& pressure = store_.scalar(fields::pressure);
     const auto& density = store_.scalar(fields::density);
@@ -112,11 +117,7 @@ void Simulation::evaluateRates() {
                   store_.data<VectorField>(fields::xsph_velocity)};
     pair_evaluations_ += computePairRates(view, kernel_, pair_settings_, 0, store_.size());
   });
-  for (const auto& effect : effects_) {
-    const auto start = std::chrono::steady_clock::now();
-    effect->computeRates(store_);
-    effect->seconds += secondsSince(start);
-  }
+  forEachEffectTimed([&](Effect& effect) { effect.computeRates(store_); });
 }
 
 void Simulation::step(double dt) {
@@ -143,11 +144,7 @@ void Simulation::step(double dt) {
       e[i] = e_half[i] + half * de[i];
     });
   });
-  for (const auto& effect : effects_) {
-    const auto start = std::chrono::steady_clock::now();
-    effect->predict(store_, dt);
-    effect->seconds += secondsSince(start);
-  }
+  forEachEffectTimed([&](Effect& effect) { effect.predict(store_, dt); });
   evaluateRates();
   timed("integration", [&] {
     forEachParticle(store_.size(), [&](std::size_t i) {
@@ -156,11 +153,7 @@ void Simulation::step(double dt) {
       e[i] = e_half[i] + half * de[i];
     });
   });
-  for (const auto& effect : effects_) {
-    const auto start = std::chrono::steady_clock::now();
-    effect->correct(store_, dt);
-    effect->seconds += secondsSince(start);
-  }
+  forEachEffectTimed([&](Effect& effect) { effect.correct(store_, dt); });
 }
 
 double Simulation::stableTimeStep() const {

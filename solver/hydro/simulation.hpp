@@ -49,6 +49,9 @@ class Simulation {
   void evaluateRates();
   template <class Work>
   void timed(const std::string& stage, Work&& work);
+  // Runs work(effect) for each effect in pipeline order, adding its wall time to effect.seconds.
+  template <class Work>
+  void forEachEffectTimed(Work&& work);
 
   const Scene& scene_;
   ParticleStore store_;
