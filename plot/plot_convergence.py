@@ -1,14 +1,13 @@
 #!/usr/bin/python3
-"""Metrics against particle spacing for a convergence campaign (provisional: issue 4).
+"""Pictures of a convergence campaign (kind "convergence"), from its report.json only.
 
-The convergence report's schema is not fixed yet, so this script is defensive: it looks for
-a list of entries (report["levels"], report["runs"], report["resolutions"] or
-report["base_points"]), each with a spacing (one of "spacing_mm", "spacing", "d_mm", "d", also
-inside "factors" or "point"; a {"value", "unit"} object is read in its unit, m or mm) and metric
-values (entry[metric], entry["metrics"][metric], or entry["outputs"][metric]["Q0"/"value"]).
-It writes convergence.png next to the report (or in --out): one panel per metric, the metric
-against spacing d [mm], one line per material, and prints its path.  Entries it cannot read are
-skipped with a warning; a report with nothing readable gives a picture saying so.
+Writes convergence.png next to the report (or in --out), one row per ladder (base point):
+  left:  relative error against the extrapolated value (per cent) against wall time, log-log,
+         one line per metric, each point labelled with its spacing d in mm.  A metric without a
+         Richardson extrapolation (not monotone) is drawn dashed against its finest rung, as the
+         report says in error_reference; zero errors cannot be drawn on a log axis and are left out.
+  right: one panel per metric, its value against d, with the extrapolated value as a line.
+Prints the PNG path.  A report that is not a convergence report is a clear error (exit 2).
 
 Run with Debian's interpreter:  /usr/bin/python3 plot/plot_convergence.py REPORT_JSON
 """
@@ -24,16 +23,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-METRICS = ("crater_diameter_mm", "longitudinal_diameter_mm", "penetration_mm")
-LIST_KEYS = ("levels", "runs", "resolutions", "base_points")
-SPACING_KEYS = ("spacing_mm", "spacing", "d_mm", "d")
-SIZE_IN = (13.0, 4.6)
+PANEL_IN = (4.2, 3.8)  # width, height of one panel in inches
 
 
 def parse_args(argv):
     """Command line of the script."""
-    p = argparse.ArgumentParser(description="Draw convergence.png (metrics against spacing) "
-                                            "from a convergence campaign's report.json.")
+    p = argparse.ArgumentParser(description="Draw convergence.png (error against wall time, metric "
+                                            "against spacing) from a convergence report.json.")
     p.add_argument("report", metavar="REPORT_JSON", help="the campaign's report.json")
     p.add_argument("--out", metavar="DIR", help="output folder (default: the report's folder)")
     p.add_argument("--dpi", type=int, default=150, help="resolution (default 150)")
@@ -47,72 +43,98 @@ def number(value):
     return float(value) if math.isfinite(value) else None
 
 
-def spacing_mm(entry):
-    """The entry's particle spacing in mm, or None."""
-    for where in (entry, entry.get("factors"), entry.get("point")):
-        if not isinstance(where, dict):
+def ladder_title(point):
+    """'material = aluminium, h/d = 1.5' for one ladder."""
+    parts = ["%s = %s" % (k, v) for k, v in sorted(point.get("factors", {}).items()) if k != "h_over_d"]
+    h = number(point.get("h_over_d"))
+    if h is not None:
+        parts.append("h/d = %g" % h)
+    return ", ".join(parts)
+
+
+def error_panel(ax, point, outputs):
+    """Relative error against wall time, log-log, one line per metric, points labelled with d."""
+    drawn = False
+    for output in outputs:
+        metric, label = output["metric"], output.get("label", output["metric"])
+        entry = point.get("outputs", {}).get(metric, {})
+        vs_finest = entry.get("error_reference") == "finest_rung"
+        xs, ys, ds = [], [], []
+        for key in point.get("ladder", []):
+            wall = number(point.get("rungs", {}).get(key, {}).get("wall_time_s"))
+            rel = number(entry.get("rungs", {}).get(key, {}).get("relative_error"))
+            if wall is not None and rel is not None and wall > 0 and rel != 0:
+                xs.append(wall)
+                ys.append(100 * abs(rel))
+                ds.append(key)
+        if not xs:
             continue
-        for key in SPACING_KEYS:
-            value = where.get(key)
-            if isinstance(value, dict):
-                unit, value = value.get("unit", "mm"), number(value.get("value"))
-                if value is not None:
-                    return value * 1e3 if unit == "m" else value
-            elif number(value) is not None:
-                # Bare numbers: "spacing" below 0.01 is taken to be in metres.
-                return number(value) * (1e3 if number(value) < 0.01 else 1.0)
-    return None
+        name = "%s (%s)%s" % (label, metric, ": vs finest rung" if vs_finest else "")
+        line, = ax.plot(xs, ys, marker="o", linestyle="--" if vs_finest else "-", label=name)
+        for x, y, d in zip(xs, ys, ds):
+            ax.annotate("d=%s" % d, (x, y), textcoords="offset points", xytext=(4, 4),
+                        fontsize="x-small", color=line.get_color())
+        drawn = True
+    if drawn:
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.legend(fontsize="x-small")
+    else:
+        ax.text(0.5, 0.5, "no errors to draw", ha="center", va="center", transform=ax.transAxes)
+    ax.set_xlabel("wall time per run [s]")
+    ax.set_ylabel("|error| against extrapolated value [%]")
+    ax.grid(alpha=0.3, which="both")
 
 
-def metric_value(entry, metric):
-    """The entry's value of one metric, or None."""
-    for where in (entry, entry.get("metrics")):
-        if isinstance(where, dict) and number(where.get(metric)) is not None:
-            return number(where.get(metric))
-    out = entry.get("outputs", {}).get(metric) if isinstance(entry.get("outputs"), dict) else None
-    if isinstance(out, dict):
-        for key in ("Q0", "value"):
-            if number(out.get(key)) is not None:
-                return number(out.get(key))
-    return None
+def value_panel(ax, point, output):
+    """One metric against d, with the extrapolated value as a horizontal line."""
+    metric, label = output["metric"], output.get("label", output["metric"])
+    entry = point.get("outputs", {}).get(metric, {})
+    pts = []
+    for key in point.get("ladder", []):
+        d = number(point.get("rungs", {}).get(key, {}).get("spacing_mm"))
+        v = number(entry.get("rungs", {}).get(key, {}).get("value"))
+        if d is not None and v is not None:
+            pts.append((d, v))
+    if pts:
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label="runs")
+        ax.set_xscale("log")
+        ax.minorticks_off()
+        ax.set_xticks([p[0] for p in pts], ["%g" % p[0] for p in pts])
+        ax.invert_xaxis()  # finer resolution to the right
+    limit = number(entry.get("extrapolated"))
+    order = number(entry.get("observed_order"))
+    if limit is not None:
+        ax.axhline(limit, color="k", linestyle=":",
+                   label="extrapolated %.3f%s" % (limit, "" if order is None else " (p = %.2f)" % order))
+    else:
+        ax.text(0.5, 0.08, "no extrapolation: %s" % entry.get("verdict", "?"), ha="center",
+                transform=ax.transAxes, fontsize="small")
+    if not pts:
+        ax.text(0.5, 0.5, "no data", ha="center", va="center", transform=ax.transAxes)
+    else:
+        ax.legend(fontsize="x-small")
+    ax.set_xlabel("particle spacing d [mm]")
+    ax.set_ylabel("%s: %s [mm]" % (label, metric[:-3].replace("_", " ") if metric.endswith("_mm") else metric))
+    ax.grid(alpha=0.3, which="both")
 
 
-def series(report):
-    """{material: [(d_mm, {metric: value})]} of every readable entry."""
-    entries = next((report[k] for k in LIST_KEYS
-                    if isinstance(report, dict) and isinstance(report.get(k), list)), [])
-    found = {}
-    for i, entry in enumerate(entries):
-        d = spacing_mm(entry) if isinstance(entry, dict) else None
-        if d is None:
-            print("plot_convergence: entry %d has no spacing; skipped" % i, file=sys.stderr)
-            continue
-        factors = entry.get("factors") if isinstance(entry.get("factors"), dict) else {}
-        material = str(factors.get("material", entry.get("material", "")))
-        found.setdefault(material, []).append((d, {m: metric_value(entry, m) for m in METRICS}))
-    return {k: sorted(v, key=lambda r: r[0]) for k, v in found.items()}
-
-
-def plot(data, path, dpi):
-    """convergence.png: each metric against spacing, one line per material."""
-    fig, axes = plt.subplots(1, len(METRICS), figsize=SIZE_IN, layout="constrained")
-    for ax, metric in zip(axes, METRICS):
-        for material, rows in data.items():
-            pts = [(d, v[metric]) for d, v in rows if v[metric] is not None]
-            if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o",
-                        label=material or None)
-        ax.set_xlabel("particle spacing d [mm]")
-        ax.set_ylabel(metric[:-3].replace("_", " ") + " [mm]")
-        ax.grid(alpha=0.3)
-        if ax.lines:
-            ax.invert_xaxis()  # finer resolution to the right
-            if any(line.get_label() and not line.get_label().startswith("_")
-                   for line in ax.lines):
-                ax.legend(fontsize="small")
-        else:
-            ax.text(0.5, 0.5, "no data", ha="center", va="center", transform=ax.transAxes)
-    fig.suptitle("Convergence: metrics against particle spacing")
+def plot(report, path, dpi):
+    """convergence.png: a row per ladder, error against time and each metric against d."""
+    points = report["base_points"]
+    outputs = report.get("design", {}).get("outputs", [])
+    rows, cols = max(1, len(points)), 1 + max(1, len(outputs))
+    fig, axes = plt.subplots(rows, cols, figsize=(PANEL_IN[0] * cols, PANEL_IN[1] * rows),
+                             layout="constrained", squeeze=False)
+    for r, point in enumerate(points):
+        error_panel(axes[r][0], point, outputs)
+        axes[r][0].set_title(ladder_title(point) or "ladder", fontsize="small")
+        for c, output in enumerate(outputs):
+            value_panel(axes[r][c + 1], point, output)
+    if not points:
+        axes[0][0].text(0.5, 0.5, "no ladders in the report", ha="center", va="center",
+                        transform=axes[0][0].transAxes)
+    fig.suptitle("Convergence: %s" % report.get("design", {}).get("name", ""))
     fig.savefig(path, dpi=dpi)
     plt.close(fig)
     return path
@@ -123,10 +145,14 @@ def main(argv=None):
     try:
         with open(args.report) as f:
             report = json.load(f)
+        if not isinstance(report, dict) or report.get("kind") != "convergence" \
+                or not isinstance(report.get("base_points"), list):
+            raise ValueError("%s is not a convergence report (kind %r)" % (
+                args.report, report.get("kind") if isinstance(report, dict) else None))
         out_dir = args.out or os.path.dirname(os.path.abspath(args.report))
         os.makedirs(out_dir, exist_ok=True)
-        path = plot(series(report), os.path.join(out_dir, "convergence.png"), args.dpi)
-    except (OSError, ValueError) as err:
+        path = plot(report, os.path.join(out_dir, "convergence.png"), args.dpi)
+    except (OSError, ValueError, KeyError) as err:
         print("plot_convergence: error: %s" % err, file=sys.stderr)
         return 2
     print(path)

@@ -45,6 +45,7 @@ struct Scene {
   std::string file;                       // where it was read from (for messages)
   double spacing = 0;                     // d, m
   double h_over_d = 1.5;
+  Eigen::Vector2d lattice_offset{0, 0};   // m: every body's lattice translated (noise estimates)
   double end_time = 0;                    // s
   double courant = 0.3;
   std::vector<double> snapshot_times;     // s, sorted, end time included

@@ -26,6 +26,10 @@ class Shape {
   virtual Eigen::AlignedBox2d bounds() const = 0;
   // Square lattice of nominal spacing d filling the shape.
   virtual LatticeFill fill(double spacing) const = 0;
+  // The same lattice translated by `offset` (scene key resolution.lattice_offset), the shape carved
+  // from it: particles whose cells' centres lie inside. Zero offset: exactly fill(spacing). The
+  // default carves the square lattice centred on the bounding box (a disc's own lattice).
+  virtual LatticeFill fillShifted(double spacing, const Eigen::Vector2d& offset) const;
 };
 
 // Disc: lattice symmetric about the centre, cells of d x d whose centres lie inside.
@@ -64,3 +68,5 @@ class Rectangle final : public Shape {
 std::shared_ptr<const Shape> makeShape(const nlohmann::json& node, const std::string& file, const std::string& path);
 
 }  // namespace crater
+  // Its own per-axis spacing, translated by the offset modulo that spacing: same count and spacing.
+  LatticeFill fillShifted(double spacing, const Eigen::Vector2d& offset) const override;

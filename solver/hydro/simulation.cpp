@@ -48,7 +48,7 @@ Simulation::Simulation(const Scene& scene)
   std::vector<LatticeFill> fills;
   std::size_t total = 0;
   for (const auto& body : scene.bodies) {
-    fills.push_back(body.shape->fill(scene.spacing));
+    fills.push_back(body.shape->fillShifted(scene.spacing, scene.lattice_offset));
     total += fills.back().positions.size();
     particles_per_body_.push_back(static_cast<long>(fills.back().positions.size()));
   }

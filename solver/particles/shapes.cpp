@@ -75,5 +75,49 @@ std::shared_ptr<const Shape> makeShape(const nlohmann::json& node, const std::st
   reader.finish();
   return shape;
 }
+namespace {
+// The offset reduced to [0, spacing) per axis: the lattice is periodic, so only the remainder matters.
+Eigen::Vector2d latticeRemainder(const Eigen::Vector2d& offset, const Eigen::Vector2d& spacing) {
+  Eigen::Vector2d r;
+  for (int a = 0; a < 2; ++a) r[a] = offset[a] - spacing[a] * std::floor(offset[a] / spacing[a]);
+  return r;
+}
+}  // namespace
+
+LatticeFill Shape::fillShifted(double spacing, const Eigen::Vector2d& offset) const {
+  if ((offset.array() == 0.0).all()) return fill(spacing);
+  // Cell centres at c + (i + 1/2) d + r (c the bounding box's centre), kept when inside the shape.
+  LatticeFill result;
+  result.spacing = {spacing, spacing};
+  const Eigen::AlignedBox2d box = bounds();
+  const Eigen::Vector2d centre = box.center();
+  const Eigen::Vector2d shift = latticeRemainder(offset, result.spacing);
+  const long cx = static_cast<long>(std::ceil(0.5 * box.sizes().x() / spacing)) + 1;
+  const long cy = static_cast<long>(std::ceil(0.5 * box.sizes().y() / spacing)) + 1;
+  for (long i = -cx - 1; i < cx; ++i)
+    for (long j = -cy - 1; j < cy; ++j) {
+      const Eigen::Vector2d p = centre + Eigen::Vector2d((i + 0.5) * spacing, (j + 0.5) * spacing) + shift;
+      if (contains(p)) {
+        result.positions.push_back(p);
+        result.areas.push_back(spacing * spacing);
+      }
+    }
+  return result;
+}
+
+LatticeFill Rectangle::fillShifted(double spacing, const Eigen::Vector2d& offset) const {
+  LatticeFill result = fill(spacing);
+  if ((offset.array() == 0.0).all()) return result;
+  // Centres lo + (i + 1/2) s + r wrapped into the rectangle: the cells of the translated lattice
+  // that lie inside, so the count, the spacing and the mass stay; the faces move by under s/2.
+  const Eigen::Vector2d shift = latticeRemainder(offset, result.spacing);
+  for (Eigen::Vector2d& p : result.positions)
+    for (int a = 0; a < 2; ++a) {
+      p[a] += shift[a];
+      if (p[a] > hi_[a]) p[a] -= (hi_[a] - lo_[a]);
+    }
+  return result;
+}
+
 
 }  // namespace crater

@@ -143,6 +143,13 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
   requireRange(scene.spacing, 0, 1.0, file, "/resolution/spacing");
   scene.h_over_d = resolution.number("h_over_d", 1.5);
   requireRange(scene.h_over_d, 1.0, 4.0, file, "/resolution/h_over_d", true);
+  if (resolution.has("lattice_offset")) {  // a sub-spacing shift of the lattice origin: same physics, other sampling
+    const auto offset = resolution.quantityList("lattice_offset", Dimension::length, 2);
+    for (std::size_t a = 0; a < 2; ++a)
+      if (!(std::abs(offset[a]) < 1.0))
+        throw InputError(file, "/resolution/lattice_offset/value/" + std::to_string(a), "offset must be finite and below 1 m");
+    scene.lattice_offset = {offset[0], offset[1]};
+  }
   resolution.finish();
 
   scene.end_time = root.quantity("end_time", Dimension::time);
@@ -219,7 +226,7 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
 
   // Bodies overlap when a particle of one lies inside another's shape.
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
-    const LatticeFill fill = scene.bodies[i].shape->fill(scene.spacing);
+    const LatticeFill fill = scene.bodies[i].shape->fillShifted(scene.spacing, scene.lattice_offset);
     if (fill.positions.empty())
       throw InputError(file, "/bodies/" + std::to_string(i) + "/shape", "body has no particles at this spacing");
     for (std::size_t j = 0; j < scene.bodies.size(); ++j) {

@@ -2,6 +2,7 @@
 // The registry of campaign kinds: a new kind (convergence, sobol) is one Method subclass and one line here.
 #include "crater/errors.hpp"
 #include "crater/json_reader.hpp"
+#include "crater/study/convergence.hpp"
 #include "crater/study/design.hpp"
 #include "crater/study/oat.hpp"
 
@@ -14,6 +15,7 @@ struct KindEntry {
 };
 constexpr KindEntry kKinds[] = {
     {"oat", &OatMethod::parse},
+    {"convergence", &ConvergenceMethod::parse},
 };
 }  // namespace
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The `oat` campaign kind: settings and expansion (a base run plus PL and PH per parameter).
+#include <cmath>
 #include <set>
 
 #include "crater/errors.hpp"
@@ -57,6 +58,17 @@ std::shared_ptr<const Method> OatMethod::parse(ObjectReader& reader) {
     }
     item.finish();
   }
+  if (const json* noise = reader.optionalChild("noise")) {
+    const std::string path = reader.childPath("noise");
+    if (!noise->is_object()) throw InputError(file, path, "expected {\"lattice_shifts\": N} (and optionally \"snr_threshold\": t)");
+    ObjectReader item(*noise, file, path);
+    const double shifts = item.number("lattice_shifts");
+    if (!(shifts >= 1 && shifts <= 16 && shifts == std::floor(shifts))) item.fail("lattice_shifts", "expected a whole number from 1 to 16");
+    method->lattice_shifts = static_cast<std::size_t>(shifts);
+    method->snr_threshold = item.number("snr_threshold", 1.0);
+    if (!(method->snr_threshold > 0)) item.fail("snr_threshold", "must be positive");
+    item.finish();
+  }
   return method;
 }
 
@@ -66,10 +78,17 @@ json OatMethod::describe() const {
     parameter_list.push_back({{"name", p.name}, {"label", p.label}, {"pointer", p.pointer}, {"description", p.description}});
   json variance_json = {{"range_sigmas", variance.range_sigmas}};
   if (!variance.percentiles.empty()) variance_json["from_percentiles"] = variance.percentiles;
-  return {{"kind", kind()}, {"relative_step", relative_step}, {"variance", variance_json}, {"parameters", parameter_list}};
+  json description = {{"kind", kind()}, {"relative_step", relative_step}, {"variance", variance_json}, {"parameters", parameter_list}};
+  if (lattice_shifts > 0)
+    description["noise"] = {{"lattice_shifts", lattice_shifts}, {"snr_threshold", snr_threshold},
+                            {"definition", "noise = sample std of Q over the base run and its lattice-shifted copies; "
+                                           "signal = |QH - QL| / 2; SNR = signal / noise; unresolved when SNR < snr_threshold"}};
+  return description;
 }
 
 void OatMethod::expand(const Design& design, Plan& plan) const {
+  if (lattice_shifts > 0 && !design.base_is_scene)
+    throw InputError(design.file, "/noise", "lattice shifts move a scene's particle lattice: they need a base_scene");
   for (std::size_t b = 0; b < plan.base_points.size(); ++b) {
     const BasePoint& point = plan.base_points[b];
     std::vector<Override> base_overrides = design.set;
@@ -91,6 +110,23 @@ void OatMethod::expand(const Design& design, Plan& plan) const {
     base.hash = runHash(design, base.document);
     const json base_values = base.parameters;
     plan.add(std::move(base));
+
+    // Lattice-shifted copies of the base run: the same physics sampled by another lattice origin.
+    for (std::size_t k = 1; k <= lattice_shifts; ++k) {
+      const auto [fx, fy] = latticeShiftFraction(k, lattice_shifts);
+      const double spacing = numberAt(base_document, "/resolution/spacing/value", design.file);
+      const json unit = base_document["resolution"]["spacing"].value("unit", json("m"));
+      PlannedRun run;
+      run.base_point = b;
+      run.role = "lattice_shift";
+      run.parameter = std::to_string(k);
+      run.factors = point.factors;
+      run.document = base_document;  // set directly: the scene need not name the (optional) key
+      run.document["resolution"]["lattice_offset"] = {{"value", {fx * spacing, fy * spacing}}, {"unit", unit}};
+      run.parameters = base_values;
+      run.hash = runHash(design, run.document);
+      plan.add(std::move(run));
+    }
 
     for (const OatParameter& parameter : parameters) {
       const double p0 = base_values[parameter.name].get<double>();

@@ -3,6 +3,7 @@
 // and its text form, laid out like the paper's Tables 1-3 (values) and 5-6 (EI, PC).
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "crater/study/oat.hpp"
 #include "crater/study/plan.hpp"
@@ -15,10 +16,10 @@ namespace {
 
 json optionalNumber(const std::optional<double>& value) { return value ? json(*value) : json(nullptr); }
 
-json indexJson(const LocalIndex& index) {
+json indexJson(const LocalIndex& index, bool with_noise) {
   json reasons = json::object();
   for (const auto& [field, why] : index.reasons) reasons[field] = why;
-  return {{"P0", index.P0},
+  json entry = {{"P0", index.P0},
           {"PL", index.PL},
           {"PH", index.PH},
           {"QL", optionalNumber(index.QL)},
@@ -31,12 +32,18 @@ json indexJson(const LocalIndex& index) {
           {"nonlinearity", optionalNumber(index.nonlinearity)},
           {"flags", index.flags},
           {"reasons", reasons}};
+  if (with_noise) {
+    entry["signal"] = optionalNumber(index.signal);
+    entry["SNR"] = optionalNumber(index.SNR);
+  }
+  return entry;
 }
 
 // The runs of one base point, by role and parameter.
 struct PointRuns {
   const PlannedRun* base = nullptr;
   std::map<std::string, const PlannedRun*> low, high;
+  std::vector<const PlannedRun*> shifts;  // lattice-shifted copies of the base run
 };
 
 }  // namespace
@@ -48,6 +55,7 @@ json OatMethod::analyse(const Design& design, const Plan& plan, const RunRecords
     if (run.role == "base") runs.base = &run;
     if (run.role == "low") runs.low[run.parameter] = &run;
     if (run.role == "high") runs.high[run.parameter] = &run;
+    if (run.role == "lattice_shift") runs.shifts.push_back(&run);
   }
   std::vector<std::string> names;
   for (const OatParameter& parameter : parameters) names.push_back(parameter.name);
@@ -59,6 +67,10 @@ json OatMethod::analyse(const Design& design, const Plan& plan, const RunRecords
     json run_names = {{"base", runs.base->hash}};
     for (const OatParameter& parameter : parameters)
       run_names[parameter.name] = {{"low", runs.low.at(parameter.name)->hash}, {"high", runs.high.at(parameter.name)->hash}};
+    if (!runs.shifts.empty()) {
+      run_names["lattice_shifts"] = json::array();
+      for (const PlannedRun* shift : runs.shifts) run_names["lattice_shifts"].push_back(shift->hash);
+    }
     point_json["runs"] = run_names;
 
     json outputs = json::object();
@@ -79,9 +91,25 @@ json OatMethod::analyse(const Design& design, const Plan& plan, const RunRecords
       percentageContributions(indices, variances, names);
       json output_json = {{"label", output.label}, {"Q0", optionalNumber(q0.value)}};
       if (!q0.value) output_json["reasons"] = {{"Q0", q0.missing_reason}};
+      if (lattice_shifts > 0) {
+        // The noise floor: the spread of Q over the base run and its lattice-shifted copies.
+        std::vector<double> samples;
+        json sample_values = json::array();
+        std::vector<const PlannedRun*> copies = {runs.base};
+        copies.insert(copies.end(), runs.shifts.begin(), runs.shifts.end());
+        for (const PlannedRun* run : copies) {
+          const Observation q = run == runs.base ? q0 : observe(records, run->hash, output.metric);
+          if (q.value) samples.push_back(*q.value);
+          sample_values.push_back(optionalNumber(q.value));
+        }
+        const NoiseEstimate noise = noiseFromSamples(samples);
+        for (LocalIndex& index : indices) applyNoiseFloor(index, q0.value, noise, snr_threshold);
+        output_json["noise"] = {{"std_dev", optionalNumber(noise.std_dev)}, {"samples", noise.samples}, {"values", sample_values}};
+        if (!noise.reason.empty()) output_json["noise"]["reasons"] = {{"std_dev", noise.reason}};
+      }
       json parameter_json = json::object();
       for (std::size_t i = 0; i < parameters.size(); ++i) {
-        json entry = indexJson(indices[i]);
+        json entry = indexJson(indices[i], lattice_shifts > 0);
         entry["variance"] = variances[i];
         parameter_json[parameters[i].name] = std::move(entry);
       }
@@ -102,8 +130,10 @@ std::string cell(const json& value, int digits, const json& flags) {
   if (!value.is_number()) return "-";
   std::string text = fixed(value.get<double>(), digits);
   if (flags.is_array())
-    for (const json& flag : flags)
+    for (const json& flag : flags) {
       if (flag == "degraded") text += "*";
+      if (flag == "unresolved") text += "u";
+    }
   return text;
 }
 
@@ -136,6 +166,20 @@ std::string OatMethod::formatTables(const json& report) const {
     values.row(row);
   }
   out << values.str() << "\n";
+  if (lattice_shifts > 0) {
+    TextTable noise("Discretisation noise: sample std of Q0 over the base run and " + std::to_string(lattice_shifts) +
+                    " lattice-shifted copies");
+    noise.header(header);
+    for (const json& point : points) {
+      std::vector<std::string> row;
+      if (factor_names.empty()) row.push_back(std::to_string(point.at("index").get<int>()));
+      for (const std::string& name : factor_names) row.push_back(levelText(point["factors"][name]));
+      for (const json& output : outputs)
+        row.push_back(cell(point["outputs"][output["metric"].get<std::string>()]["noise"]["std_dev"], 3, json()));
+      noise.row(row);
+    }
+    out << noise.str() << "\n";
+  }
 
   // Tables 5-6: one table per combination of all factors but the last, columns = the last factor.
   const std::string column_factor = factor_names.empty() ? "" : factor_names.back();
@@ -155,9 +199,11 @@ std::string OatMethod::formatTables(const json& report) const {
     }
     groups[key].push_back(&point);
   }
-  for (const auto& [index_name, digits, caption] :
-       {std::tuple{"EI", 6, "Elasticity index EI (the paper's Table 5)"},
-        std::tuple{"PC", 2, "Percentage contribution PC, per cent (the paper's Table 6)"}}) {
+  std::vector<std::tuple<const char*, int, const char*>> tables = {
+      {"EI", 6, "Elasticity index EI (the paper's Table 5)"}, {"PC", 2, "Percentage contribution PC, per cent (the paper's Table 6)"}};
+  if (lattice_shifts > 0)
+    tables.emplace_back("SNR", 2, "Signal-to-noise ratio SNR = (|QH - QL|/2) / noise, noise from lattice-shifted base runs");
+  for (const auto& [index_name, digits, caption] : tables) {
     for (const std::string& key : group_keys) {
       const std::string title = std::string(caption) + (group_titles[key].empty() ? "" : ": " + group_titles[key]);
       TextTable table(title);
@@ -179,7 +225,8 @@ std::string OatMethod::formatTables(const json& report) const {
       out << table.str() << "\n";
     }
   }
-  out << "(* = degraded: one-sided slope; - = not computable, see report.json reasons)\n";
+  out << "(* = degraded: one-sided slope; " << (lattice_shifts > 0 ? "u = unresolved: the signal is below " + fixed(snr_threshold, 1) + " x the noise; " : std::string())
+      << "- = not computable, see report.json reasons)\n";
   return out.str();
 }
 

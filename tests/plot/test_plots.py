@@ -238,26 +238,65 @@ class StudyTests(unittest.TestCase):
         self.assertIn("broken.json", err)
 
 
-class ConvergenceTests(unittest.TestCase):
-    """plot_convergence.py (provisional schema) on a plausible report and on an empty one."""
+def convergence_report(verdicts):
+    """A convergence report (study/report/convergence_report.cpp's schema) with one ladder per
+    entry of `verdicts` ("monotone" or "oscillating"), the metrics as synthetic.METRICS."""
+    ladder = ["0.4", "0.2", "0.1"]
+    points = []
+    for i, verdict in enumerate(verdicts):
+        rungs = {k: {"spacing_mm": float(k), "wall_time_s": 0.5 * float(k) ** -3,
+                     "particles": 1000 * float(k) ** -2, "steps": 100 / float(k),
+                     "status": "completed"} for k in ladder}
+        outputs = {}
+        for j, metric in enumerate(synthetic.METRICS):
+            limit = 5.0 + j + i
+            if verdict == "monotone":
+                values = {k: limit + 2.0 * float(k) ** 2 for k in ladder}
+                ref, name = limit, "richardson"
+            else:
+                values = {"0.4": limit, "0.2": limit + 1, "0.1": limit + 0.5}
+                ref, name = values["0.1"], "finest_rung"
+            outputs[metric] = {
+                "label": "Q%d" % j, "verdict": verdict, "error_reference": name,
+                "extrapolated": limit if verdict == "monotone" else None,
+                "observed_order": 2.0 if verdict == "monotone" else None,
+                "rungs": {k: {"value": v, "error": v - ref, "relative_error": (v - ref) / ref}
+                          for k, v in values.items()}}
+        points.append({"index": i, "factors": {"material": "m%d" % i}, "h_over_d": 1.5,
+                       "ladder": ladder, "rungs": rungs, "outputs": outputs})
+    return {"kind": "convergence", "schema_version": 1, "base_points": points,
+            "design": {"name": "synthetic",
+                       "outputs": [{"metric": m, "label": "Q%d" % j}
+                                   for j, m in enumerate(synthetic.METRICS)]}}
 
-    def test_levels_and_empty_report(self):
-        levels = [{"factors": {"material": m, "spacing_mm": d},
-                   "outputs": {k: {"Q0": 5.0 + i + d + j} for i, k in enumerate(synthetic.METRICS)}}
-                  for j, m in enumerate(("aluminium", "steel")) for d in (0.4, 0.2, 0.1)]
+
+class ConvergenceTests(unittest.TestCase):
+    """plot_convergence.py on convergence reports: sizes, not blank, bad input refused."""
+
+    def test_ladders(self):
         with tempfile.TemporaryDirectory() as tmp:
-            for name, report in (("levels", {"levels": levels}), ("empty", {})):
+            for name, verdicts in (("one", ["monotone"]), ("two", ["monotone", "oscillating"])):
                 with self.subTest(report=name):
                     path = os.path.join(tmp, name, "report.json")
                     os.makedirs(os.path.dirname(path))
                     with open(path, "w") as f:
-                        json.dump(report, f)
+                        json.dump(convergence_report(verdicts), f)
                     code, paths, err = run(CONVERGENCE, path, "--dpi", "40")
                     self.assertEqual(code, 0, err)
                     self.assertEqual([os.path.basename(p) for p in paths], ["convergence.png"])
-                    coloured = pngcheck.COLOURED_MIN / 5 if name == "levels" else 0.0
-                    self.assertEqual(pngcheck.problems(paths[0], pixels(13.0, 4.6, 40),
-                                                       coloured), [])
+                    cols = 1 + len(synthetic.METRICS)
+                    size = pixels(4.2 * cols, 3.8 * len(verdicts), 40)
+                    self.assertEqual(pngcheck.problems(paths[0], size, pngcheck.COLOURED_MIN / 5), [])
+
+    def test_not_a_convergence_report(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "report.json")
+            with open(path, "w") as f:
+                json.dump({"kind": "oat", "base_points": []}, f)
+            code, paths, err = run(CONVERGENCE, path)
+            self.assertEqual(code, 2)
+            self.assertEqual(paths, [])
+            self.assertIn("not a convergence report", err)
 
 
 if __name__ == "__main__":

@@ -2,9 +2,11 @@
 // One-at-a-time local sensitivity (the paper's method): SI, EI, PC around each base point.
 // Formulas: physics.md section 2 (the paper's misprints corrected).
 #pragma once
+#include <cstddef>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "crater/study/design.hpp"
@@ -38,7 +40,8 @@ struct LocalIndex {
   std::optional<double> slope_low, slope_high;  // (Q0-QL)/(P0-PL), (QH-Q0)/(PH-P0)
   std::optional<double> SI, EI, nonlinearity;   // nonlinearity = slope_high / slope_low
   std::optional<double> PC;                     // per cent, set by percentageContributions
-  std::vector<std::string> flags;               // "degraded", "sign_change"
+  std::optional<double> signal, SNR;            // set by applyNoiseFloor (campaigns with "noise")
+  std::vector<std::string> flags;               // "degraded", "sign_change", "unresolved"
   std::map<std::string, std::string> reasons;   // field -> why it is null or degraded
 };
 
@@ -54,11 +57,32 @@ LocalIndex localIndex(const Observation& q0, const Observation& ql, const Observ
 void percentageContributions(std::vector<LocalIndex>& indices, const std::vector<double>& variances,
                              const std::vector<std::string>& names = {});
 
+// The discretisation noise of one metric at one base point: the sample standard deviation (n - 1)
+// of the base run and its lattice-shifted copies (same physics, the lattice origin moved by less
+// than a spacing). Null with a reason when fewer than two of them have a value.
+struct NoiseEstimate {
+  std::optional<double> std_dev;
+  std::size_t samples = 0;
+  std::string reason;
+};
+NoiseEstimate noiseFromSamples(const std::vector<double>& values);
+
+// Shift k of n (1 <= k <= n): the lattice origin moves by k/(n+1) of a spacing along x and half
+// that along y (a y shift beyond d/2 mirrors a smaller one about the impact axis).
+std::pair<double, double> latticeShiftFraction(std::size_t k, std::size_t n);
+
+// signal = |QH - QL| / 2, the mean response to one +-delta step (one-sided |Q - Q0| when degraded);
+// SNR = signal / noise; flags "unresolved" when signal < threshold x noise. Leaves the index alone
+// when the noise or the signal is unknown (with a reason).
+void applyNoiseFloor(LocalIndex& index, const std::optional<double>& q0, const NoiseEstimate& noise, double threshold);
+
 class OatMethod final : public Method {
  public:
   std::vector<OatParameter> parameters;
   double relative_step = 0.05;  // delta: PL = (1 - delta) P0, PH = (1 + delta) P0
   VarianceMapping variance;
+  std::size_t lattice_shifts = 0;  // "noise": {"lattice_shifts": N}: N shifted copies of each base run
+  double snr_threshold = 1.0;      // "noise": {"snr_threshold": t}: unresolved when SNR < t
 
   static std::shared_ptr<const Method> parse(ObjectReader& reader);
 
