@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "crater/study/campaign.hpp"
@@ -18,6 +20,16 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kStudyScript = "plot_study.py";
+
+// The script that draws a report of `kind` (read from report.json); plot_study.py by default.
+std::string scriptForReport(const fs::path& report) {
+  std::ifstream in(report);
+  const nlohmann::json parsed = nlohmann::json::parse(in, nullptr, false);
+  const std::string kind = parsed.is_object() ? parsed.value("kind", std::string()) : std::string();
+  if (kind == "sobol") return "plot_sobol.py";
+  if (kind == "convergence") return "plot_convergence.py";
+  return kStudyScript;
+}
 
 // The repository root holding plot/<script> above `start`, or empty.
 fs::path repositoryAbove(fs::path start, const std::string& script) {
@@ -67,14 +79,15 @@ void plotReport(const fs::path& report, const fs::path& design_file, const fs::p
     messages << "crater: note: " << kPython << " not found; no plots (run plot/plot_study.py by hand)\n";
     return;
   }
-  const fs::path script = findPlotScript(kStudyScript, design_file);
+  const std::string script_name = scriptForReport(report);
+  const fs::path script = findPlotScript(script_name, design_file);
   if (script.empty() || !fs::exists(script)) {
-    messages << "crater: warning: plot/" << kStudyScript << " not found (set CRATER_PLOT_DIR); no plots\n";
+    messages << "crater: warning: plot/" << script_name << " not found (set CRATER_PLOT_DIR); no plots\n";
     return;
   }
   const fs::path root = script.parent_path().parent_path();
   std::vector<std::string> args = {script.string(), report.string()};
-  if (fs::exists(root / "results/reference/paper2012.json"))
+  if (script_name == kStudyScript && fs::exists(root / "results/reference/paper2012.json"))
     args.insert(args.end(), {"--reference", (root / "results/reference/paper2012.json").string()});
   args.insert(args.end(), {"--out", out.string()});
   const int status = runPython(args);

@@ -5,6 +5,7 @@
 #include "crater/study/convergence.hpp"
 #include "crater/study/design.hpp"
 #include "crater/study/oat.hpp"
+#include "crater/study/sobol.hpp"
 
 namespace crater::study {
 
@@ -16,6 +17,7 @@ struct KindEntry {
 constexpr KindEntry kKinds[] = {
     {"oat", &OatMethod::parse},
     {"convergence", &ConvergenceMethod::parse},
+    {"sobol", &SobolMethod::parse},
 };
 }  // namespace
 

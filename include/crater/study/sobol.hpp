@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+// Variance-based global sensitivity (the `sobol` kind): Saltelli sampling from a Sobol sequence
+// (GSL's gsl_qrng_sobol), first-order S1 (Saltelli et al. 2010, Table 2 (b)) and total ST (Jansen
+// 1999, Saltelli 2010 Table 2 (f)) indices per output, percentile-bootstrap confidence intervals
+// from a seeded GSL mt19937, and the paper's local PC at the midpoint of the ranges beside them.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "crater/study/design.hpp"
+#include "crater/study/oat.hpp"
+
+namespace crater::study {
+
+// A parameter's distribution on [min, max]: uniform, or normal(mean, sd) truncated to the range.
+struct SobolDistribution {
+  enum class Type { uniform, normal };
+  Type type = Type::uniform;
+  double min = 0, max = 1;
+  double mean = 0.5, sd = 1;  // normal only
+
+  // The value at probability u in [0, 1) (inverse CDF; truncated normal through GSL's Phi and Phi^-1).
+  double quantile(double u) const;
+  double midpoint() const { return 0.5 * (min + max); }
+  // Var[X] of the (truncated) distribution.
+  double variance() const;
+  std::string name() const { return type == Type::uniform ? "uniform" : "normal"; }
+};
+
+struct SobolParameter {
+  std::string name;
+  std::string label;
+  std::vector<std::string> pointers;  // every pointer is set to the sampled value
+  std::string unit;                   // the unit of the addressed numbers (checked against the scene when given)
+  std::string description;
+  SobolDistribution distribution;
+};
+
+// The Saltelli design in the unit cube: row j of A is point (skip + j) of a 2k-dimensional Sobol
+// sequence, columns 0..k-1; row j of B is columns k..2k-1 of the same point. With a digital shift
+// every coordinate's 30-bit integer is XORed with a seeded random 30-bit word per dimension (a
+// random digital shift keeps the net's stratification: Owen 1995, Lemieux 2009 section 6.3). The shift
+// also breaks GSL's first point (1/2, ..., 1/2), which would make A_0 = B_0, and the coincidences of
+// the early points across axes.
+struct UnitSample {
+  std::vector<std::vector<double>> a, b;  // [N][k]
+};
+UnitSample saltelliUnitSample(std::size_t samples, std::size_t dimensions, std::size_t skip, bool digital_shift,
+                              std::uint64_t seed);
+
+// Model values of one output over the Saltelli matrices: f(A)_j, f(B)_j, f(A_B^i)_j.
+struct SaltelliValues {
+  std::vector<double> a, b;
+  std::vector<std::vector<double>> ab;  // [k][N]
+};
+
+struct SobolEstimate {
+  double mean = 0, variance = 0;  // over f(A) and f(B) together (2N values)
+  std::vector<double> S1, ST;
+};
+
+// Point estimates over the rows `rows` (all rows when empty). V = Var[f(A) u f(B)];
+// S1_i = (1/N) sum f(B)_j (f(A_B^i)_j - f(A)_j) / V        (Saltelli et al. 2010, Table 2 (b))
+// ST_i = (1/2N) sum (f(A)_j - f(A_B^i)_j)^2 / V            (Jansen 1999; Saltelli 2010, Table 2 (f))
+// The values are centred by the mean of f(A) u f(B) first (as SALib does): same expectation, but
+// the S1 estimator's variance no longer grows with the output's offset. A zero variance gives
+// S1 = ST = NaN (the caller reports why).
+SobolEstimate sobolEstimate(const SaltelliValues& values, const std::vector<std::size_t>& rows = {});
+
+struct Interval {
+  double low = 0, high = 0;
+};
+struct SobolIntervals {
+  std::vector<Interval> S1, ST;
+};
+
+// Percentile bootstrap: `resamples` times draw N rows with replacement (gsl_rng_mt19937 seeded with
+// `seed`, gsl_rng_uniform_int), re-estimate, and take the (1 -/+ confidence)/2 quantiles
+// (linear interpolation between order statistics, Hyndman-Fan type 7).
+SobolIntervals bootstrapIntervals(const SaltelliValues& values, const std::vector<std::size_t>& rows,
+                                  std::size_t resamples, double confidence, std::uint64_t seed);
+
+// Type-7 quantile of `values` (sorted in place), p in [0, 1].
+double quantileOfSorted(std::vector<double>& values, double p);
+
+class SobolMethod final : public Method {
+ public:
+  std::vector<SobolParameter> parameters;
+  std::size_t samples = 64;            // N: N (k + 2) runs per base point
+  std::size_t skip = 0;                // points of the Sobol sequence skipped first
+  bool digital_shift = true;           // "scramble": "digital_shift" (default) or "none"
+  std::uint64_t shift_seed = 1;        // sequence.seed: picks the digital shift (changes the runs)
+  std::uint64_t seed = 20120;          // bootstrap seed (changes only the intervals)
+  std::size_t resamples = 1000;        // bootstrap resamples
+  double confidence = 0.95;            // bootstrap interval
+  bool drop_failed_rows = false;       // "missing": "drop_rows" (else the indices are null)
+  bool local = true;                   // OAT runs at the midpoint (base, +-relative_step)
+  double relative_step = 0.05;
+  VarianceMapping variance;            // for the local PC, as in the oat kind
+  double tolerance = 0.2;              // disagreement: |PC/100 - ST| > tolerance
+  double negligible = 0.05;            // ranking compares only parameters with ST or PC/100 above this
+
+  static std::shared_ptr<const Method> parse(ObjectReader& reader);
+
+  std::string kind() const override { return "sobol"; }
+  nlohmann::json describe() const override;
+  void expand(const Design& design, Plan& plan) const override;
+  nlohmann::json analyse(const Design& design, const Plan& plan, const RunRecords& records) const override;
+  std::string formatTables(const nlohmann::json& report) const override;
+};
+
+}  // namespace crater::study

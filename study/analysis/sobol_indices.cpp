@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// Sobol index estimators on the Saltelli design and their percentile-bootstrap intervals.
+#include <gsl/gsl_rng.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "crater/study/sobol.hpp"
+
+namespace crater::study {
+
+namespace {
+
+// The estimators over a list of rows (repeats allowed: a bootstrap resample).
+SobolEstimate estimateRows(const SaltelliValues& values, const std::vector<std::size_t>& rows) {
+  const std::size_t k = values.ab.size();
+  const double n = static_cast<double>(rows.size());
+  SobolEstimate estimate;
+  double sum = 0;
+  for (std::size_t j : rows) sum += values.a[j] + values.b[j];
+  estimate.mean = sum / (2 * n);
+  double squares = 0;
+  for (std::size_t j : rows) {
+    const double da = values.a[j] - estimate.mean, db = values.b[j] - estimate.mean;
+    squares += da * da + db * db;
+  }
+  estimate.variance = squares / (2 * n);  // V = Var[f(A) u f(B)], 1/(2N) normalisation
+  estimate.S1.assign(k, std::numeric_limits<double>::quiet_NaN());
+  estimate.ST.assign(k, std::numeric_limits<double>::quiet_NaN());
+  if (!(estimate.variance > 0)) return estimate;
+  for (std::size_t i = 0; i < k; ++i) {
+    double first = 0, total = 0;
+    for (std::size_t j : rows) {
+      // Centred by the mean (as SALib does): the same expectation, without a variance growing with the offset.
+      const double fa = values.a[j] - estimate.mean, fb = values.b[j] - estimate.mean, fab = values.ab[i][j] - estimate.mean;
+      first += fb * (fab - fa);               // Saltelli et al. 2010, Table 2 (b)
+      total += (fa - fab) * (fa - fab);       // Jansen 1999, Saltelli et al. 2010, Table 2 (f)
+    }
+    estimate.S1[i] = first / n / estimate.variance;
+    estimate.ST[i] = total / (2 * n) / estimate.variance;
+  }
+  return estimate;
+}
+
+std::vector<std::size_t> allRows(const SaltelliValues& values) {
+  std::vector<std::size_t> rows(values.a.size());
+  for (std::size_t j = 0; j < rows.size(); ++j) rows[j] = j;
+  return rows;
+}
+
+}  // namespace
+
+SobolEstimate sobolEstimate(const SaltelliValues& values, const std::vector<std::size_t>& rows) {
+  return estimateRows(values, rows.empty() ? allRows(values) : rows);
+}
+
+double quantileOfSorted(std::vector<double>& values, double p) {
+  std::sort(values.begin(), values.end());
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double position = p * static_cast<double>(values.size() - 1);  // Hyndman-Fan type 7
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  const double fraction = position - static_cast<double>(below);
+  return values[below] + fraction * (values[above] - values[below]);
+}
+
+SobolIntervals bootstrapIntervals(const SaltelliValues& values, const std::vector<std::size_t>& rows_in,
+                                  std::size_t resamples, double confidence, std::uint64_t seed) {
+  const std::vector<std::size_t> rows = rows_in.empty() ? allRows(values) : rows_in;
+  const std::size_t k = values.ab.size();
+  const std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+  gsl_rng_set(rng.get(), static_cast<unsigned long>(seed));
+  std::vector<std::vector<double>> s1(k), st(k);
+  std::vector<std::size_t> drawn(rows.size());
+  for (std::size_t r = 0; r < resamples; ++r) {
+    for (std::size_t& row : drawn) row = rows[gsl_rng_uniform_int(rng.get(), rows.size())];
+    const SobolEstimate estimate = estimateRows(values, drawn);
+    for (std::size_t i = 0; i < k; ++i) {
+      // A resample with no variance (all rows alike) says nothing; it is left out.
+      if (std::isfinite(estimate.S1[i])) s1[i].push_back(estimate.S1[i]);
+      if (std::isfinite(estimate.ST[i])) st[i].push_back(estimate.ST[i]);
+    }
+  }
+  const double tail = (1.0 - confidence) / 2.0;
+  SobolIntervals intervals;
+  for (std::size_t i = 0; i < k; ++i) {
+    intervals.S1.push_back({quantileOfSorted(s1[i], tail), quantileOfSorted(s1[i], 1.0 - tail)});
+    intervals.ST.push_back({quantileOfSorted(st[i], tail), quantileOfSorted(st[i], 1.0 - tail)});
+  }
+  return intervals;
+}
+
+}  // namespace crater::study

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: MIT
+// The `sobol` campaign kind: settings and expansion. Per base point: N rows of the Saltelli design
+// (A_j, B_j, then A_B^i_j for every parameter i: N (k + 2) runs), then, unless "local": false, the
+// oat runs at the midpoint of the ranges (base, and -+relative_step on each parameter: 2k + 1 runs).
+#include <set>
+
+#include "crater/errors.hpp"
+#include "crater/json_reader.hpp"
+#include "crater/study/plan.hpp"
+#include "crater/study/sobol.hpp"
+
+namespace crater::study {
+using nlohmann::json;
+
+namespace {
+
+SobolDistribution parseDistribution(const json& node, const std::string& file, const std::string& path) {
+  if (!node.is_object())
+    throw InputError(file, path, "expected {\"type\": \"uniform\", \"min\": ..., \"max\": ...} or {\"type\": \"normal\", \"mean\": ..., \"sd\": ..., \"min\": ..., \"max\": ...}");
+  ObjectReader reader(node, file, path);
+  SobolDistribution distribution;
+  const std::string type = reader.string("type", "uniform");
+  distribution.min = reader.number("min");
+  distribution.max = reader.number("max");
+  if (!(distribution.min < distribution.max)) reader.fail("max", "need min < max");
+  if (type == "uniform") {
+    distribution.type = SobolDistribution::Type::uniform;
+  } else if (type == "normal") {
+    distribution.type = SobolDistribution::Type::normal;
+    distribution.mean = reader.number("mean", distribution.midpoint());
+    distribution.sd = reader.number("sd");
+    if (!(distribution.sd > 0)) reader.fail("sd", "must be positive");
+  } else {
+    const std::string hint = didYouMean(type, {"uniform", "normal"});
+    reader.fail("type", "unknown distribution '" + type + "' (known: uniform, normal truncated to [min, max])" +
+                            (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+  }
+  reader.finish();
+  return distribution;
+}
+
+std::vector<std::string> parsePointerList(ObjectReader& reader) {
+  std::vector<std::string> pointers;
+  if (reader.has("pointer") == reader.has("pointers")) reader.fail("pointer", "give exactly one of pointer and pointers");
+  if (reader.has("pointer")) {
+    pointers.push_back(reader.string("pointer"));
+  } else {
+    const json& list = reader.child("pointers");
+    if (!list.is_array() || list.empty()) reader.fail("pointers", "expected a non-empty array of JSON pointers");
+    for (const json& p : list) {
+      if (!p.is_string()) reader.fail("pointers", "every element must be a JSON pointer string");
+      pointers.push_back(p.get<std::string>());
+    }
+  }
+  for (const std::string& p : pointers)
+    if (p.empty() || p[0] != '/') reader.fail(reader.has("pointer") ? "pointer" : "pointers", "'" + p + "' is not a JSON pointer");
+  return pointers;
+}
+
+std::size_t count(ObjectReader& reader, const std::string& key, std::size_t fallback, std::size_t minimum) {
+  if (!reader.has(key)) return fallback;
+  const json& value = reader.child(key);
+  if (!value.is_number_integer() || value.get<long long>() < static_cast<long long>(minimum))
+    reader.fail(key, "expected an integer >= " + std::to_string(minimum));
+  return value.get<std::size_t>();
+}
+
+// The unit of the {"value", "unit"} pair holding the number at `pointer`, or empty.
+std::string unitAt(const json& document, const std::string& pointer) {
+  for (std::string parent = pointer; !parent.empty();) {
+    parent = parent.substr(0, parent.rfind('/'));
+    const json::json_pointer at(parent);
+    if (!document.contains(at)) break;
+    const json& node = document.at(at);
+    if (node.is_object() && node.contains("unit") && node["unit"].is_string()) return node["unit"].get<std::string>();
+  }
+  return "";
+}
+
+}  // namespace
+
+std::shared_ptr<const Method> SobolMethod::parse(ObjectReader& reader) {
+  auto method = std::make_shared<SobolMethod>();
+  const std::string& file = reader.file();
+  const json& list = reader.child("parameters");
+  if (!list.is_array() || list.empty())
+    reader.fail("parameters", "expected a non-empty array of {name, label, pointer(s), distribution}");
+  if (list.size() > 20) reader.fail("parameters", "at most 20 parameters (gsl_qrng_sobol has 40 dimensions, Saltelli needs 2k)");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = reader.childPath("parameters") + "/" + std::to_string(i);
+    if (!list[i].is_object()) throw InputError(file, path, "expected an object {name, label, pointer(s), distribution}");
+    ObjectReader item(list[i], file, path);
+    SobolParameter parameter;
+    parameter.name = item.string("name");
+    if (!names.insert(parameter.name).second) item.fail("name", "parameter '" + parameter.name + "' appears twice");
+    parameter.label = item.string("label", parameter.name);
+    parameter.pointers = parsePointerList(item);
+    parameter.unit = item.string("unit", "");
+    parameter.description = item.string("description", "");
+    parameter.distribution = parseDistribution(item.child("distribution"), file, item.childPath("distribution"));
+    item.finish();
+    method->parameters.push_back(std::move(parameter));
+  }
+  method->samples = count(reader, "samples", 64, 2);
+  if (const json* sequence = reader.optionalChild("sequence")) {
+    if (!sequence->is_object()) reader.fail("sequence", "expected {\"skip\": 0, \"scramble\": \"digital_shift\" or \"none\", \"seed\": 1}");
+    ObjectReader item(*sequence, file, reader.childPath("sequence"));
+    method->skip = count(item, "skip", 0, 0);
+    const std::string scramble = item.string("scramble", "digital_shift");
+    if (scramble != "none" && scramble != "digital_shift")
+      item.fail("scramble", "unknown scramble '" + scramble + "' (known: digital_shift, none)");
+    method->digital_shift = scramble == "digital_shift";
+    if (item.has("seed")) {
+      const json& shift_seed = item.child("seed");
+      if (!shift_seed.is_number_integer() || shift_seed.get<long long>() < 0) item.fail("seed", "expected a non-negative integer");
+      method->shift_seed = shift_seed.get<std::uint64_t>();
+    }
+    item.finish();
+  }
+  if (reader.has("seed")) {
+    const json& seed = reader.child("seed");
+    if (!seed.is_number_integer() || seed.get<long long>() < 0) reader.fail("seed", "expected a non-negative integer");
+    method->seed = seed.get<std::uint64_t>();
+  }
+  if (const json* bootstrap = reader.optionalChild("bootstrap")) {
+    if (!bootstrap->is_object()) reader.fail("bootstrap", "expected {\"resamples\": 1000, \"confidence\": 0.95}");
+    ObjectReader item(*bootstrap, file, reader.childPath("bootstrap"));
+    method->resamples = count(item, "resamples", 1000, 10);
+    method->confidence = item.number("confidence", 0.95);
+    requireRange(method->confidence, 0.0, 1.0, file, item.childPath("confidence"));
+    item.finish();
+  }
+  const std::string missing = reader.string("missing", "null");
+  if (missing != "null" && missing != "drop_rows")
+    reader.fail("missing", "unknown policy '" + missing + "' (known: null, drop_rows)");
+  method->drop_failed_rows = missing == "drop_rows";
+
+  if (const json* local = reader.optionalChild("local")) {
+    const std::string path = reader.childPath("local");
+    if (local->is_boolean()) {
+      method->local = local->get<bool>();
+    } else if (local->is_object()) {
+      ObjectReader item(*local, file, path);
+      method->relative_step = item.number("relative_step", 0.05);
+      requireRange(method->relative_step, 0.0, 1.0, file, item.childPath("relative_step"));
+      method->variance.range_sigmas = item.number("range_sigmas", 3.3);
+      if (!(method->variance.range_sigmas > 0)) item.fail("range_sigmas", "must be positive");
+      item.finish();
+    } else {
+      throw InputError(file, path, "expected false or {\"relative_step\": 0.05, \"range_sigmas\": 3.3}");
+    }
+  }
+  if (const json* agreement = reader.optionalChild("agreement")) {
+    if (!agreement->is_object()) reader.fail("agreement", "expected {\"tolerance\": 0.2, \"negligible\": 0.05}");
+    ObjectReader item(*agreement, file, reader.childPath("agreement"));
+    method->tolerance = item.number("tolerance", 0.2);
+    requireRange(method->tolerance, 0.0, 1.0, file, item.childPath("tolerance"));
+    method->negligible = item.number("negligible", 0.05);
+    requireRange(method->negligible, 0.0, 1.0, file, item.childPath("negligible"), true);
+    item.finish();
+  }
+  return method;
+}
+
+json SobolMethod::describe() const {
+  json parameter_list = json::array();
+  for (const SobolParameter& p : parameters) {
+    json distribution = {{"type", p.distribution.name()}, {"min", p.distribution.min}, {"max", p.distribution.max},
+                         {"variance", p.distribution.variance()}};
+    if (p.distribution.type == SobolDistribution::Type::normal)
+      distribution.update({{"mean", p.distribution.mean}, {"sd", p.distribution.sd}});
+    parameter_list.push_back({{"name", p.name}, {"label", p.label}, {"pointers", p.pointers}, {"unit", p.unit},
+                              {"description", p.description}, {"distribution", distribution}});
+  }
+  const std::size_t k = parameters.size();
+  return {{"kind", kind()},
+          {"samples", samples},
+          {"runs_per_base_point", samples * (k + 2) + (local ? 2 * k + 1 : 0)},
+          {"sequence", {{"generator", "gsl_qrng_sobol"}, {"skip", skip}, {"scramble", digital_shift ? "digital_shift" : "none"},
+                        {"seed", digital_shift ? json(shift_seed) : json(nullptr)}}},
+          {"seed", seed},
+          {"bootstrap", {{"resamples", resamples}, {"confidence", confidence}, {"method", "percentile, gsl_rng_mt19937"}}},
+          {"estimators", {{"S1", "Saltelli et al. 2010 Table 2 (b)"}, {"ST", "Jansen 1999 (Saltelli et al. 2010 Table 2 (f))"},
+                          {"variance", "of f(A) and f(B) together"}}},
+          {"missing", drop_failed_rows ? "drop_rows" : "null"},
+          {"local", local ? json{{"relative_step", relative_step}, {"range_sigmas", variance.range_sigmas}, {"at", "midpoint of each range"}}
+                          : json(false)},
+          {"agreement", {{"tolerance", tolerance}, {"negligible", negligible},
+                         {"rule", "disagree when |PC/100 - ST| > tolerance, or when the order of the non-negligible parameters "
+                                  "(ST or PC/100 above negligible) by PC differs from their order by ST"}}},
+          {"parameters", parameter_list}};
+}
+
+void SobolMethod::expand(const Design& design, Plan& plan) const {
+  const std::size_t k = parameters.size();
+  const UnitSample unit = saltelliUnitSample(samples, k, skip, digital_shift, shift_seed);
+  for (std::size_t b = 0; b < plan.base_points.size(); ++b) {
+    const BasePoint& point = plan.base_points[b];
+    std::vector<Override> base_overrides = design.set;
+    base_overrides.insert(base_overrides.end(), point.overrides.begin(), point.overrides.end());
+    const json base_document = resolveRunDocument(design, base_overrides);
+    for (std::size_t i = 0; i < k; ++i) {
+      for (std::size_t p = 0; p < parameters[i].pointers.size(); ++p) {
+        const std::string& pointer = parameters[i].pointers[p];
+        const std::string where = "/parameters/" + std::to_string(i);
+        try {
+          numberAt(base_document, pointer, design.file);
+        } catch (const InputError& error) {
+          throw InputError(design.file, where + (parameters[i].pointers.size() > 1 ? "/pointers/" + std::to_string(p) : "/pointer"),
+                           error.problem());
+        }
+        const std::string scene_unit = unitAt(base_document, pointer);
+        if (!parameters[i].unit.empty() && scene_unit != parameters[i].unit)
+          throw InputError(design.file, where + "/unit",
+                           "the range is given in '" + parameters[i].unit + "' but " + pointer + " is in " +
+                               (scene_unit.empty() ? "no {value, unit} pair" : "'" + scene_unit + "'"));
+      }
+    }
+
+    auto makeRun = [&](const std::string& role, const std::string& parameter, const std::vector<double>& values) {
+      PlannedRun run;
+      run.base_point = b;
+      run.role = role;
+      run.parameter = parameter;
+      run.factors = point.factors;
+      std::vector<Override> overrides = base_overrides;
+      for (std::size_t i = 0; i < k; ++i) {
+        for (const std::string& pointer : parameters[i].pointers) overrides.push_back({pointer, json(values[i])});
+        run.parameters[parameters[i].name] = values[i];
+      }
+      run.document = resolveRunDocument(design, overrides);
+      run.hash = runHash(design, run.document);
+      plan.add(std::move(run));
+    };
+    auto toValues = [&](const std::vector<double>& u) {
+      std::vector<double> values(k);
+      for (std::size_t i = 0; i < k; ++i) values[i] = parameters[i].distribution.quantile(u[i]);
+      return values;
+    };
+
+    for (std::size_t j = 0; j < samples; ++j) {
+      const std::vector<double> a = toValues(unit.a[j]), bv = toValues(unit.b[j]);
+      makeRun("A", "", a);
+      makeRun("B", "", bv);
+      for (std::size_t i = 0; i < k; ++i) {
+        std::vector<double> ab = a;  // A_B^i: A with column i from B (Saltelli 2010)
+        ab[i] = bv[i];
+        makeRun("AB", parameters[i].name, ab);
+      }
+    }
+    if (local) {
+      std::vector<double> midpoint(k);
+      for (std::size_t i = 0; i < k; ++i) midpoint[i] = parameters[i].distribution.midpoint();
+      makeRun("base", "", midpoint);
+      for (std::size_t i = 0; i < k; ++i) {
+        for (const auto& [role, factor] : {std::pair{"low", 1.0 - relative_step}, std::pair{"high", 1.0 + relative_step}}) {
+          std::vector<double> values = midpoint;
+          values[i] = factor * midpoint[i];  // PL = (1 - delta) P0, PH = (1 + delta) P0
+          makeRun(role, parameters[i].name, values);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace crater::study

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+// The Saltelli sample in the unit cube (GSL's Sobol sequence, optionally digitally shifted) and the
+// map from [0, 1) to a parameter's distribution.
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_qrng.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "crater/study/sobol.hpp"
+
+namespace crater::study {
+
+namespace {
+// GSL's Sobol generator returns multiples of 2^-30 (SOBOL_BIT_COUNT = 30 in qrng/sobol.c).
+constexpr double kSobolScale = 1073741824.0;  // 2^30
+constexpr std::uint32_t kSobolMask = (1u << 30) - 1;
+}  // namespace
+
+double SobolDistribution::quantile(double u) const {
+  if (type == Type::uniform) return min + u * (max - min);
+  // Truncated normal: x = mu + sd Phi^-1(Phi(alpha) + u (Phi(beta) - Phi(alpha))).
+  const double p_low = gsl_cdf_ugaussian_P((min - mean) / sd), p_high = gsl_cdf_ugaussian_P((max - mean) / sd);
+  const double x = mean + sd * gsl_cdf_ugaussian_Pinv(p_low + u * (p_high - p_low));
+  return std::clamp(x, min, max);  // Phi^-1 rounding at the ends must not leave the range
+}
+
+double SobolDistribution::variance() const {
+  if (type == Type::uniform) return (max - min) * (max - min) / 12.0;
+  // Var = sd^2 [1 + (a phi(a) - b phi(b)) / Z - ((phi(a) - phi(b)) / Z)^2], a, b the standardised ends.
+  const double a = (min - mean) / sd, b = (max - mean) / sd;
+  const double z = gsl_cdf_ugaussian_P(b) - gsl_cdf_ugaussian_P(a);
+  const double phi_a = gsl_ran_ugaussian_pdf(a), phi_b = gsl_ran_ugaussian_pdf(b);
+  const double ratio = (phi_a - phi_b) / z;
+  return sd * sd * (1.0 + (a * phi_a - b * phi_b) / z - ratio * ratio);
+}
+
+UnitSample saltelliUnitSample(std::size_t samples, std::size_t dimensions, std::size_t skip, bool digital_shift,
+                              std::uint64_t seed) {
+  const std::size_t width = 2 * dimensions;
+  if (width == 0 || width > 40) throw std::invalid_argument("gsl_qrng_sobol supports 1 to 40 dimensions (1 to 20 parameters)");
+  const std::unique_ptr<gsl_qrng, void (*)(gsl_qrng*)> sequence(gsl_qrng_alloc(gsl_qrng_sobol, static_cast<unsigned>(width)),
+                                                                gsl_qrng_free);
+  std::vector<std::uint32_t> shift(width, 0);
+  if (digital_shift) {
+    const std::unique_ptr<gsl_rng, void (*)(gsl_rng*)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    gsl_rng_set(rng.get(), static_cast<unsigned long>(seed));
+    for (std::uint32_t& word : shift) word = static_cast<std::uint32_t>(gsl_rng_get(rng.get())) & kSobolMask;
+  }
+  std::vector<double> point(width);
+  for (std::size_t i = 0; i < skip; ++i) gsl_qrng_get(sequence.get(), point.data());
+  UnitSample sample;
+  sample.a.assign(samples, std::vector<double>(dimensions));
+  sample.b.assign(samples, std::vector<double>(dimensions));
+  for (std::size_t j = 0; j < samples; ++j) {
+    gsl_qrng_get(sequence.get(), point.data());
+    for (std::size_t d = 0; d < width; ++d) {
+      double u = point[d];
+      if (digital_shift) u = static_cast<double>(static_cast<std::uint32_t>(u * kSobolScale) ^ shift[d]) / kSobolScale;
+      (d < dimensions ? sample.a[j][d] : sample.b[j][d - dimensions]) = u;
+    }
+  }
+  return sample;
+}
+
+}  // namespace crater::study

@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: MIT
+// The `sobol` part of report.json (per base point and output: S1, ST with bootstrap intervals, the
+// local SI/EI/PC at the midpoint, and where local and global disagree) and its text tables.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "crater/study/plan.hpp"
+#include "crater/study/sobol.hpp"
+#include "crater/study/table.hpp"
+
+namespace crater::study {
+using nlohmann::json;
+
+namespace {
+
+json optionalNumber(const std::optional<double>& value) { return value ? json(*value) : json(nullptr); }
+json finiteOrNull(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
+
+// The runs of one base point: rows of the Saltelli design and the local oat runs.
+struct PointRuns {
+  std::vector<const PlannedRun*> a, b;
+  std::vector<std::vector<const PlannedRun*>> ab;  // [k][N]
+  const PlannedRun* base = nullptr;
+  std::map<std::string, const PlannedRun*> low, high;
+};
+
+// 1-based ranks by descending value (ties broken by parameter order).
+std::vector<int> ranks(const std::vector<double>& values) {
+  std::vector<std::size_t> order(values.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return values[x] > values[y]; });
+  std::vector<int> rank(values.size());
+  for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = static_cast<int>(r) + 1;
+  return rank;
+}
+
+}  // namespace
+
+json SobolMethod::analyse(const Design& design, const Plan& plan, const RunRecords& records) const {
+  const std::size_t k = parameters.size();
+  std::map<std::string, std::size_t> parameter_index;
+  for (std::size_t i = 0; i < k; ++i) parameter_index[parameters[i].name] = i;
+  std::vector<PointRuns> point_runs(plan.base_points.size());
+  for (PointRuns& runs : point_runs) runs.ab.resize(k);
+  // Runs are in expansion order (study/design/sobol.cpp), so the j-th A run of a base point is row j.
+  for (const PlannedRun& run : plan.runs) {
+    PointRuns& runs = point_runs[run.base_point];
+    if (run.role == "A") runs.a.push_back(&run);
+    if (run.role == "B") runs.b.push_back(&run);
+    if (run.role == "AB") runs.ab[parameter_index.at(run.parameter)].push_back(&run);
+    if (run.role == "base") runs.base = &run;
+    if (run.role == "low") runs.low[run.parameter] = &run;
+    if (run.role == "high") runs.high[run.parameter] = &run;
+  }
+
+  json base_points = json::array();
+  for (std::size_t p = 0; p < plan.base_points.size(); ++p) {
+    const PointRuns& runs = point_runs[p];
+    json midpoint = json::object();
+    for (const SobolParameter& parameter : parameters) midpoint[parameter.name] = parameter.distribution.midpoint();
+    json point_json = {{"index", p}, {"factors", plan.base_points[p].factors}, {"midpoint", midpoint}};
+    if (runs.base) {
+      json local_runs = {{"base", runs.base->hash}};
+      for (const SobolParameter& parameter : parameters)
+        local_runs[parameter.name] = {{"low", runs.low.at(parameter.name)->hash}, {"high", runs.high.at(parameter.name)->hash}};
+      point_json["local_runs"] = local_runs;
+    }
+
+    json outputs = json::object();
+    for (const OutputSpec& output : design.outputs) {
+      json output_json = {{"label", output.label}};
+      json reasons = json::object();
+      json output_flags = json::array();
+      json parameter_json = json::object();
+      for (const SobolParameter& parameter : parameters) parameter_json[parameter.name] = json::object();
+
+      // --- Global indices from the Saltelli rows.
+      SaltelliValues values;
+      values.a.assign(samples, 0);
+      values.b.assign(samples, 0);
+      values.ab.assign(k, std::vector<double>(samples, 0));
+      std::vector<std::size_t> rows;
+      std::string first_missing;
+      for (std::size_t j = 0; j < samples; ++j) {
+        bool complete = true;
+        auto take = [&](const PlannedRun* run, double& slot) {
+          const Observation seen = observe(records, run->hash, output.metric);
+          if (seen.value) {
+            slot = *seen.value;
+          } else {
+            complete = false;
+            if (first_missing.empty()) first_missing = seen.missing_reason;
+          }
+        };
+        take(runs.a[j], values.a[j]);
+        take(runs.b[j], values.b[j]);
+        for (std::size_t i = 0; i < k; ++i) take(runs.ab[i][j], values.ab[i][j]);
+        if (complete) rows.push_back(j);
+      }
+      const std::size_t incomplete = samples - rows.size();
+      output_json["rows"] = {{"planned", samples}, {"used", rows.size()}, {"incomplete", incomplete}};
+      std::optional<SobolEstimate> estimate;
+      std::optional<SobolIntervals> intervals;
+      std::string global_reason;
+      if (incomplete > 0 && !drop_failed_rows) {
+        global_reason = std::to_string(incomplete) + " of " + std::to_string(samples) +
+                        " rows have a failed or missing run (first: " + first_missing +
+                        "); not computed (\"missing\": \"drop_rows\" estimates from the complete rows)";
+      } else if (rows.size() < 2) {
+        global_reason = "fewer than 2 complete rows (first missing: " + first_missing + ")";
+      } else {
+        if (incomplete > 0) {
+          output_flags.push_back("dropped_rows");
+          reasons["dropped_rows"] = std::to_string(incomplete) + " incomplete rows left out (first: " + first_missing +
+                                    "); if failures depend on the inputs the indices are biased";
+        }
+        estimate = sobolEstimate(values, rows);
+        if (!(estimate->variance > 0)) {
+          global_reason = "the output does not vary over the sample (variance 0)";
+          estimate.reset();
+        } else {
+          intervals = bootstrapIntervals(values, rows, resamples, confidence, seed);
+        }
+      }
+      if (estimate) {
+        output_json["mean"] = estimate->mean;
+        output_json["variance"] = estimate->variance;
+        double sum_first = 0, sum_total = 0;
+        for (std::size_t i = 0; i < k; ++i) {
+          json& entry = parameter_json[parameters[i].name];
+          entry["S1"] = finiteOrNull(estimate->S1[i]);
+          entry["ST"] = finiteOrNull(estimate->ST[i]);
+          entry["S1_interval"] = {finiteOrNull(intervals->S1[i].low), finiteOrNull(intervals->S1[i].high)};
+          entry["ST_interval"] = {finiteOrNull(intervals->ST[i].low), finiteOrNull(intervals->ST[i].high)};
+          sum_first += estimate->S1[i];
+          sum_total += estimate->ST[i];
+        }
+        output_json["sum_S1"] = sum_first;
+        output_json["sum_ST"] = sum_total;
+      } else {
+        output_json["mean"] = nullptr;
+        output_json["variance"] = nullptr;
+        reasons["S1"] = reasons["ST"] = global_reason;
+        for (const SobolParameter& parameter : parameters) {
+          json& entry = parameter_json[parameter.name];
+          entry["S1"] = entry["ST"] = nullptr;
+          entry["S1_interval"] = entry["ST_interval"] = {nullptr, nullptr};
+        }
+      }
+
+      // --- The paper's local indices at the midpoint (study/analysis/oat_indices.cpp).
+      std::vector<LocalIndex> local_indices;
+      if (runs.base) {
+        const Observation q0 = observe(records, runs.base->hash, output.metric);
+        output_json["Q_midpoint"] = optionalNumber(q0.value);
+        std::vector<double> paper_variances, design_variances;
+        std::vector<std::string> names;
+        for (const SobolParameter& parameter : parameters) {
+          const PlannedRun& low = *runs.low.at(parameter.name);
+          const PlannedRun& high = *runs.high.at(parameter.name);
+          const double p0 = runs.base->parameters[parameter.name].get<double>();
+          const double pl = low.parameters[parameter.name].get<double>(), ph = high.parameters[parameter.name].get<double>();
+          local_indices.push_back(localIndex(q0, observe(records, low.hash, output.metric), observe(records, high.hash, output.metric),
+                                             p0, pl, ph));
+          paper_variances.push_back(inputVariance(pl, ph, variance.range_sigmas));
+          design_variances.push_back(parameter.distribution.variance());
+          names.push_back(parameter.name);
+        }
+        // PC as in the paper (Var from the +-delta range), and with the variances of the sobol ranges.
+        std::vector<LocalIndex> with_design_variance = local_indices;
+        percentageContributions(local_indices, paper_variances, names);
+        percentageContributions(with_design_variance, design_variances, names);
+        for (std::size_t i = 0; i < k; ++i) {
+          json& entry = parameter_json[parameters[i].name];
+          const LocalIndex& index = local_indices[i];
+          entry["local"] = {{"P0", index.P0}, {"PL", index.PL}, {"PH", index.PH}, {"SI", optionalNumber(index.SI)},
+                            {"EI", optionalNumber(index.EI)}, {"PC", optionalNumber(index.PC)},
+                            {"PC_range", optionalNumber(with_design_variance[i].PC)}, {"flags", index.flags}};
+          json local_reasons = json::object();
+          for (const auto& [field, why] : index.reasons) local_reasons[field] = why;
+          if (!local_reasons.empty()) entry["local"]["reasons"] = local_reasons;
+        }
+      }
+
+      // --- Where the local picture and the global one disagree.
+      for (std::size_t i = 0; i < k; ++i) parameter_json[parameters[i].name]["disagreement"] = json::array();
+      if (estimate && runs.base) {
+        bool all_pc = true;
+        for (const LocalIndex& index : local_indices) all_pc = all_pc && index.PC.has_value();
+        if (all_pc) {
+          std::vector<double> pc(k), st(k);
+          std::vector<std::size_t> significant;
+          for (std::size_t i = 0; i < k; ++i) {
+            pc[i] = *local_indices[i].PC / 100.0;
+            st[i] = estimate->ST[i];
+            if (std::abs(pc[i] - st[i]) > tolerance) parameter_json[parameters[i].name]["disagreement"].push_back("magnitude");
+            if (st[i] > negligible || pc[i] > negligible) significant.push_back(i);
+          }
+          const std::vector<int> rank_pc = ranks(pc), rank_st = ranks(st);
+          std::vector<double> pc_sig, st_sig;
+          for (std::size_t i : significant) {
+            pc_sig.push_back(pc[i]);
+            st_sig.push_back(st[i]);
+          }
+          const std::vector<int> sig_pc = ranks(pc_sig), sig_st = ranks(st_sig);
+          bool ranking = false;
+          for (std::size_t s = 0; s < significant.size(); ++s) {
+            if (sig_pc[s] != sig_st[s]) {
+              ranking = true;
+              parameter_json[parameters[significant[s]].name]["disagreement"].push_back("ranking");
+            }
+          }
+          for (std::size_t i = 0; i < k; ++i) {
+            parameter_json[parameters[i].name]["rank_PC"] = rank_pc[i];
+            parameter_json[parameters[i].name]["rank_ST"] = rank_st[i];
+          }
+          bool magnitude = false;
+          for (std::size_t i = 0; i < k; ++i)
+            for (const json& flag : parameter_json[parameters[i].name]["disagreement"]) magnitude = magnitude || flag == "magnitude";
+          output_json["local_vs_global"] = magnitude || ranking ? "disagree" : "agree";
+        } else {
+          output_json["local_vs_global"] = nullptr;
+          reasons["local_vs_global"] = "a local PC is null (see parameters[].local.reasons)";
+        }
+      } else {
+        output_json["local_vs_global"] = nullptr;
+        reasons["local_vs_global"] = !runs.base ? "no local runs (\"local\": false)" : "the global indices are null";
+      }
+      output_json["parameters"] = std::move(parameter_json);
+      output_json["flags"] = output_flags;
+      output_json["reasons"] = reasons;
+      outputs[output.metric] = std::move(output_json);
+    }
+    point_json["outputs"] = std::move(outputs);
+    base_points.push_back(std::move(point_json));
+  }
+  return {{"base_points", base_points}};
+}
+
+namespace {
+
+std::string number(const json& value, int digits) { return value.is_number() ? fixed(value.get<double>(), digits) : "-"; }
+
+std::string interval(const json& pair, int digits) {
+  if (!pair.is_array() || pair.size() != 2) return "-";
+  return "[" + number(pair[0], digits) + ", " + number(pair[1], digits) + "]";
+}
+
+std::string levelText(const json& level) { return level.is_string() ? level.get<std::string>() : level.dump(); }
+
+}  // namespace
+
+std::string SobolMethod::formatTables(const json& report) const {
+  std::ostringstream out;
+  const json& outputs = report.at("design").at("outputs");
+  const int percent = static_cast<int>(std::lround(confidence * 100));
+  for (const json& point : report.at("base_points")) {
+    std::string where;
+    for (const auto& [name, level] : point.at("factors").items()) where += (where.empty() ? "" : ", ") + name + " = " + levelText(level);
+    TextTable table("Sobol indices S1, ST (N = " + std::to_string(samples) + ", " + std::to_string(percent) + " % bootstrap intervals of " +
+                    std::to_string(resamples) + " resamples) beside the local PC at the midpoint (+-" +
+                    fixed(100 * relative_step, 0) + " %)" + (where.empty() ? "" : ": " + where));
+    table.header({"output", "parameter", "S1", "S1 interval", "ST", "ST interval", "PC %", "PC range %", "EI", "local vs global"});
+    table.freeLastColumn();
+    for (const json& output : outputs) {
+      const std::string metric = output.at("metric").get<std::string>();
+      const json& entry = point.at("outputs").at(metric);
+      for (const SobolParameter& parameter : parameters) {
+        const json& p = entry.at("parameters").at(parameter.name);
+        const json local_entry = p.value("local", json::object());
+        std::string note;
+        for (const json& flag : p.at("disagreement")) note += (note.empty() ? "DISAGREE: " : ", ") + flag.get<std::string>();
+        table.row({output.at("label").get<std::string>(), parameter.label, number(p.at("S1"), 3), interval(p.at("S1_interval"), 3),
+                   number(p.at("ST"), 3), interval(p.at("ST_interval"), 3), number(local_entry.value("PC", json()), 1),
+                   number(local_entry.value("PC_range", json()), 1), number(local_entry.value("EI", json()), 3), note});
+      }
+    }
+    out << table.str() << "\n";
+
+    TextTable summary("Per output" + (where.empty() ? std::string() : ": " + where));
+    summary.header({"output", "mean", "variance", "sum S1", "sum ST", "rows used", "Q midpoint", "local vs global", "note"});
+    summary.freeLastColumn();
+    for (const json& output : outputs) {
+      const std::string metric = output.at("metric").get<std::string>();
+      const json& entry = point.at("outputs").at(metric);
+      const json& rows = entry.at("rows");
+      std::string note;
+      for (const auto& [field, why] : entry.at("reasons").items())
+        note += (note.empty() ? "" : "; ") + field + ": " + why.get<std::string>();
+      const json verdict = entry.value("local_vs_global", json());
+      summary.row({output.at("label").get<std::string>() + " " + metric, number(entry.value("mean", json()), 4),
+                   number(entry.value("variance", json()), 4), number(entry.value("sum_S1", json()), 3),
+                   number(entry.value("sum_ST", json()), 3),
+                   std::to_string(rows.at("used").get<std::size_t>()) + "/" + std::to_string(rows.at("planned").get<std::size_t>()),
+                   number(entry.value("Q_midpoint", json()), 4), verdict.is_string() ? verdict.get<std::string>() : "-", note});
+    }
+    out << summary.str() << "\n";
+  }
+  out << "(PC: the paper's percentage contribution at the midpoint, Var from +-" << fixed(100 * relative_step, 0) << " % over "
+      << fixed(variance.range_sigmas, 2) << " sigmas; PC range: the same slopes weighted by the variances of the sobol ranges.\n"
+      << " DISAGREE magnitude: |PC/100 - ST| > " << fixed(tolerance, 2) << "; ranking: the order by PC differs from the order by ST"
+      << " among parameters with ST or PC/100 above " << fixed(negligible, 2) << ". - = not computable, see report.json reasons)\n";
+  return out.str();
+}
+
+}  // namespace crater::study
