@@ -19,6 +19,7 @@
 #include "solver/io/snapshot_writer.hpp"
 #include "solver/metrics/impact_metrics.hpp"
 #include "solver/metrics/mirror_symmetry.hpp"
+#include "solver/metrics/stability_diagnostics.hpp"
 
 namespace crater {
 namespace {
@@ -49,6 +50,16 @@ ImpactGeometry geometryOf(const Scene& scene) {
     g.plate_thickness = plate.sizes().x();
   }
   return g;
+}
+
+// The particle with the largest c + |v| (id and body): the one that limits the time step most.
+std::pair<long, int> fastestSignal(const ParticleStore& store) {
+  const auto& c = store.get<ScalarField>(fields::sound_speed);
+  const auto& v = store.get<VectorField>(fields::velocity);
+  std::size_t worst = 0;
+  for (std::size_t i = 1; i < store.size(); ++i)
+    if (!(c[i] + v[i].norm() <= c[worst] + v[worst].norm())) worst = i;
+  return {static_cast<long>(store.get<IdField>(fields::id)[worst]), store.get<IntField>(fields::body)[worst]};
 }
 
 class Progress {
@@ -104,8 +115,34 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
   double energy_error = 0, momentum_error = 0, mass_error = 0;
   const double momentum_scale = std::max(initial.momentum.norm(), 1e-300);
   const double energy_scale = std::max(std::abs(initial.total()), 1e-300);
+  // Stability diagnostics (issue 5): extremes over the run. The pair scan costs about 7 % of a step
+  // (measured on the rings scene), so it runs every kStabilityEvery steps and at every snapshot; the
+  // momentum drift is taken every step.
+  constexpr long kStabilityEvery = 4;
+  StabilityExtremes stability;
+  std::vector<double> reference_density;
+  std::vector<std::string> material_names;
+  for (const auto& material : scene.materials) {
+    reference_density.push_back(material.density);
+    material_names.push_back(material.name);
+  }
+  stability.initial_momentum = initial.momentum;
+  stability.momentum_scale = momentumMagnitudeSum(simulation.store().scalar(fields::mass).data(),
+                                                  simulation.store().vector(fields::velocity).data(), simulation.store().size());
+  const auto sampleStabilityNow = [&](double t, long step, bool at_snapshot, const Conserved& c) {
+    addMomentum(stability, c.momentum);
+    if (step % kStabilityEvery != 0 && !at_snapshot) return;
+    const auto start = Clock::now();
+    const auto& store = simulation.store();
+    const StabilityView view{store.get<VectorField>(fields::position).data(), store.get<ScalarField>(fields::density).data(),
+                             store.get<IntField>(fields::body).data(), store.get<IntField>(fields::material).data(),
+                             store.size(), &simulation.neighbours()};
+    addSample(stability, sampleStability(view, reference_density), t);
+    stability.seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  };
   const auto diagnose = [&](double t, long step, bool at_snapshot) {
     const Conserved c = simulation.conserved();
+    sampleStabilityNow(t, step, at_snapshot, c);
     energy_error = std::max(energy_error, std::abs(c.total() - initial.total()) / energy_scale);
     momentum_error = std::max(momentum_error, (c.momentum - initial.momentum).norm() / momentum_scale);
     mass_error = std::max(mass_error, std::abs(c.mass - initial.mass) / initial.mass);
@@ -128,10 +165,14 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
     while (next_output < scene.snapshot_times.size()) {
       const double target = scene.snapshot_times[next_output];
       const double dt_stable = simulation.stableTimeStep();
-      if (!(dt_stable >= 1e-3 * dt_initial))
+      if (!(dt_stable >= 1e-3 * dt_initial)) {
+        const auto [particle, body] = fastestSignal(simulation.store());
         throw SimulationError("time step collapsed to " + std::to_string(dt_stable * 1e9) + " ns (start: " +
-                                  std::to_string(dt_initial * 1e9) + " ns) at step " + std::to_string(step),
-                              step, t, -1, "dt");
+                                  std::to_string(dt_initial * 1e9) + " ns) at step " + std::to_string(step) + ", t = " +
+                                  std::to_string(t * 1e6) + " us, fastest signal at particle " + std::to_string(particle) +
+                                  " (body " + scene.bodies[static_cast<std::size_t>(body)].name + ")",
+                              step, t, particle, "dt");
+      }
       // Land exactly on the next output time without a sliver step: split the rest evenly.
       const double remaining = target - t;
       dt = remaining / std::ceil(remaining / dt_stable * (1 - 1e-12));
@@ -216,6 +257,12 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
   record["diagnostics"] = {{"snapshots", snapshots_diagnostics}, {"energy_error_rel", energy_error},
                            {"momentum_error_rel", momentum_error}, {"mass_error_rel", mass_error},
                            {"sampled", "every step"}};
+  record["stability"] = stabilityJson(stability, scene.spacing, material_names, dt_initial, step > 0 ? dt_min : dt_initial,
+                                      "pairs and densities every " + std::to_string(kStabilityEvery) +
+                                          " steps and at every snapshot; momentum every step");
+  record["stability"]["energy_error_rel"] = energy_error;
+  record["stability"]["momentum_error_rel"] = momentum_error;
+  record["stability"]["mirror_mismatch_max_over_d"] = record["symmetry"]["mirror_mismatch_max_over_d"];
   record["metrics"] = {{"crater_diameter_mm", optionalMm(metrics.crater_diameter)},
                        {"longitudinal_diameter_mm", optionalMm(metrics.longitudinal_diameter)},
                        {"penetration_mm", optionalMm(metrics.penetration)},

@@ -49,6 +49,23 @@ class Disc final : public Shape {
   double radius_;
 };
 
+// Ring (annulus): the disc's lattice (symmetric about the centre), cells whose centres lie
+// between the inner and the outer radius.
+class Ring final : public Shape {
+ public:
+  Ring(Eigen::Vector2d centre, double inner_radius, double outer_radius)
+      : centre_(centre), inner_radius_(inner_radius), outer_radius_(outer_radius) {}
+  std::string kind() const override { return "ring"; }
+  bool contains(const Eigen::Vector2d& point) const override;
+  double area() const override;
+  Eigen::AlignedBox2d bounds() const override;
+  LatticeFill fill(double spacing) const override;
+
+ private:
+  Eigen::Vector2d centre_;
+  double inner_radius_, outer_radius_;
+};
+
 // Axis-aligned rectangle: the lattice spacing along each axis is adjusted (n = round(L/d) cells)
 // so that the represented extent is exactly the rectangle's, not a lattice rounding of it.
 class Rectangle final : public Shape {
@@ -59,6 +76,8 @@ class Rectangle final : public Shape {
   double area() const override;
   Eigen::AlignedBox2d bounds() const override;
   LatticeFill fill(double spacing) const override;
+  // Its own per-axis spacing, translated by the offset modulo that spacing: same count and spacing.
+  LatticeFill fillShifted(double spacing, const Eigen::Vector2d& offset) const override;
 
  private:
   Eigen::Vector2d lo_, hi_;
@@ -68,5 +87,3 @@ class Rectangle final : public Shape {
 std::shared_ptr<const Shape> makeShape(const nlohmann::json& node, const std::string& file, const std::string& path);
 
 }  // namespace crater
-  // Its own per-axis spacing, translated by the offset modulo that spacing: same count and spacing.
-  LatticeFill fillShifted(double spacing, const Eigen::Vector2d& offset) const override;

@@ -31,6 +31,28 @@ LatticeFill Disc::fill(double spacing) const {
   return result;
 }
 
+bool Ring::contains(const Eigen::Vector2d& point) const {
+  const double r = (point - centre_).norm();
+  return r >= inner_radius_ && r <= outer_radius_;
+}
+double Ring::area() const { return std::numbers::pi * (outer_radius_ * outer_radius_ - inner_radius_ * inner_radius_); }
+Eigen::AlignedBox2d Ring::bounds() const {
+  return {centre_ - Eigen::Vector2d::Constant(outer_radius_), centre_ + Eigen::Vector2d::Constant(outer_radius_)};
+}
+
+LatticeFill Ring::fill(double spacing) const {
+  // The disc's lattice (cell centres at centre + (i + 1/2) d) minus the hole: mirror-symmetric too.
+  LatticeFill result = Disc(centre_, outer_radius_).fill(spacing);
+  LatticeFill kept;
+  kept.spacing = result.spacing;
+  for (std::size_t k = 0; k < result.positions.size(); ++k)
+    if ((result.positions[k] - centre_).norm() >= inner_radius_) {
+      kept.positions.push_back(result.positions[k]);
+      kept.areas.push_back(result.areas[k]);
+    }
+  return kept;
+}
+
 bool Rectangle::contains(const Eigen::Vector2d& point) const {
   return (point.array() >= lo_.array()).all() && (point.array() <= hi_.array()).all();
 }
@@ -53,28 +75,6 @@ LatticeFill Rectangle::fill(double spacing) const {
   return result;
 }
 
-std::shared_ptr<const Shape> makeShape(const nlohmann::json& node, const std::string& file, const std::string& path) {
-  ObjectReader reader(node, file, path);
-  const std::string type = reader.string("type");
-  std::shared_ptr<const Shape> shape;
-  if (type == "disc") {
-    const auto centre = reader.quantityList("centre", Dimension::length, 2);
-    const double radius = reader.quantity("radius", Dimension::length);
-    if (!(radius > 0)) reader.fail("radius", "radius must be positive");
-    shape = std::make_shared<Disc>(Eigen::Vector2d(centre[0], centre[1]), radius);
-  } else if (type == "rectangle") {
-    const auto lo = reader.quantityList("min", Dimension::length, 2);
-    const auto hi = reader.quantityList("max", Dimension::length, 2);
-    if (!(hi[0] > lo[0] && hi[1] > lo[1])) reader.fail("max", "max must exceed min along both axes");
-    shape = std::make_shared<Rectangle>(Eigen::Vector2d(lo[0], lo[1]), Eigen::Vector2d(hi[0], hi[1]));
-  } else {
-    const std::string near = didYouMean(type, {"disc", "rectangle"});
-    reader.fail("type", "unknown shape '" + type + "' (known: disc, rectangle)" +
-                            (near.empty() ? "" : "; did you mean '" + near + "'?"));
-  }
-  reader.finish();
-  return shape;
-}
 namespace {
 // The offset reduced to [0, spacing) per axis: the lattice is periodic, so only the remainder matters.
 Eigen::Vector2d latticeRemainder(const Eigen::Vector2d& offset, const Eigen::Vector2d& spacing) {
@@ -119,5 +119,34 @@ LatticeFill Rectangle::fillShifted(double spacing, const Eigen::Vector2d& offset
   return result;
 }
 
+std::shared_ptr<const Shape> makeShape(const nlohmann::json& node, const std::string& file, const std::string& path) {
+  ObjectReader reader(node, file, path);
+  const std::string type = reader.string("type");
+  std::shared_ptr<const Shape> shape;
+  if (type == "disc") {
+    const auto centre = reader.quantityList("centre", Dimension::length, 2);
+    const double radius = reader.quantity("radius", Dimension::length);
+    if (!(radius > 0)) reader.fail("radius", "radius must be positive");
+    shape = std::make_shared<Disc>(Eigen::Vector2d(centre[0], centre[1]), radius);
+  } else if (type == "rectangle") {
+    const auto lo = reader.quantityList("min", Dimension::length, 2);
+    const auto hi = reader.quantityList("max", Dimension::length, 2);
+    if (!(hi[0] > lo[0] && hi[1] > lo[1])) reader.fail("max", "max must exceed min along both axes");
+    shape = std::make_shared<Rectangle>(Eigen::Vector2d(lo[0], lo[1]), Eigen::Vector2d(hi[0], hi[1]));
+  } else if (type == "ring") {
+    const auto centre = reader.quantityList("centre", Dimension::length, 2);
+    const double inner = reader.quantity("inner_radius", Dimension::length);
+    const double outer = reader.quantity("outer_radius", Dimension::length);
+    if (!(inner > 0)) reader.fail("inner_radius", "inner_radius must be positive (a full disc is type 'disc')");
+    if (!(outer > inner)) reader.fail("outer_radius", "outer_radius must exceed inner_radius");
+    shape = std::make_shared<Ring>(Eigen::Vector2d(centre[0], centre[1]), inner, outer);
+  } else {
+    const std::string near = didYouMean(type, {"disc", "rectangle", "ring"});
+    reader.fail("type", "unknown shape '" + type + "' (known: disc, rectangle, ring)" +
+                            (near.empty() ? "" : "; did you mean '" + near + "'?"));
+  }
+  reader.finish();
+  return shape;
+}
 
 }  // namespace crater
