@@ -24,6 +24,8 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Catch2 2.13 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+# sqrt without the errno check: results are identical (IEEE sqrt), and the pair loop can vectorise.
+add_compile_options(-fno-math-errno)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # No -ffast-math: results must be bit-identical across thread counts and reproducible.
   add_compile_options(-O3)

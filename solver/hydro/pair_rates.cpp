@@ -1,12 +1,109 @@
 // SPDX-License-Identifier: MIT
 #include "solver/hydro/pair_rates.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
 
 namespace crater {
 namespace {
+
+constexpr int kChunk = 64;           // candidates compacted at a time (stack buffers, no allocation)
+constexpr int kMaxStressPower = 12;  // the artificial stress exponent n is validated to 1..12
+
+// The candidates of one chunk that lie inside the support, and their pair terms, one slot each.
+struct Chunk {
+  alignas(64) std::int32_t b[kChunk];
+  alignas(64) double dx[kChunk], dy[kChunk], r2[kChunk];
+  alignas(64) double drho[kChunk], ax[kChunk], ay[kChunk], de[kChunk];
+  alignas(64) double lxx[kChunk], lxy[kChunk], lyx[kChunk], lyy[kChunk], sx[kChunk], sy[kChunk];
+};
+
+// What the pair terms need of particle a and of the whole loop.
+struct Centre {
+  Vec2 velocity;
+  Vec3 stress_over_density2, artificial_stress;
+  double density, sound_speed;
+};
+
+struct Constants {
+  double h, inverse_h, min_r2, eta2h2, inverse_w_d;
+  std::array<double, kMaxStressPower> use_ratio;  // 1 where p < n, else 0 (artificial stress power)
+};
+
+// The pair terms of a against each surviving candidate b, as a pure map over slots (SIMD with
+// gathers; no reduction here, so no reordering of sums):
+//   continuity   m_b v_ab . grad_a W_ab                                   (physics.md, eq. 1)
+//   momentum     m_b T_ab . grad_a W_ab,  T_ab = sigma_a/rho_a^2 + sigma_b/rho_b^2 - Pi_ab I
+//                [+ (R_a + R_b) f_ab^n]   (Monaghan viscosity Pi_ab; Gray et al. artificial stress)
+//   energy       1/2 m_b v_ab . (T_ab . grad_a W_ab)  (subtracted: conserves sum m (v^2/2 + e))
+//   grad v       (m_b / rho_b) v_ab (x) grad_a W_ab   (subtracted: (grad v)_a = sum V_b v_ba (x) grad W)
+//   XSPH         m_b W_ab v_ab / rho_bar              (subtracted, times epsilon)
+template <bool kGradient, bool kViscosity, bool kArtificialStress, bool kXsph>
+inline void pairTerms(const PairView& view, const CubicSpline& kernel, const PairSettings& settings, const Centre& a,
+                      const Constants& k, int count, Chunk& c) {
+  // Flat views of the per-particle vectors: a gather needs an element stride of 1, 2, 4 or 8
+  // doubles' worth of index scale, so b is scaled by hand (2 for Vec2, 3 for Vec3).
+  const double* velocity = view.velocity->data();
+  const double* stress = view.stress_over_density2->data();
+  const double* artificial = kArtificialStress ? view.artificial_stress->data() : nullptr;
+#pragma omp simd
+  for (int m = 0; m < count; ++m) {
+    const std::int32_t b = c.b[m];
+    const double dx = c.dx[m], dy = c.dy[m], r2 = c.r2[m];
+    const double r = std::sqrt(std::max(r2, k.min_r2));  // two particles on one spot: no division by zero
+    const CubicSpline::Pair w_ab = kernel.pair(r, k.inverse_h);
+    const double gx = w_ab.derivative_over_r * dx, gy = w_ab.derivative_over_r * dy;  // grad_a W_ab
+    const double dvx = a.velocity.x() - velocity[2 * b];
+    const double dvy = a.velocity.y() - velocity[2 * b + 1];
+    const double m_b = view.mass[b];
+    const double rho_b = view.density[b];
+    const double inverse_rhobar = 2.0 / (a.density + rho_b);
+    c.drho[m] = m_b * (dvx * gx + dvy * gy);
+    double txx = a.stress_over_density2[0] + stress[3 * b], tyy = a.stress_over_density2[1] + stress[3 * b + 1],
+           txy = a.stress_over_density2[2] + stress[3 * b + 2];
+    if constexpr (kViscosity) {
+      // Only approaching pairs (v_ab . r_ab < 0) feel it: mu = 0 otherwise, so Pi = 0, without a branch.
+      const double vr = std::min(dvx * dx + dvy * dy, 0.0);
+      const double mu = k.h * vr / (r2 + k.eta2h2);
+      const double cbar = 0.5 * (a.sound_speed + view.sound_speed[b]);
+      const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) * inverse_rhobar;
+      txx -= pi_ab;
+      tyy -= pi_ab;
+    }
+    const double w = w_ab.value;
+    if constexpr (kArtificialStress) {
+      // f^n by repeated multiplication with a fixed trip count, branch-free: each factor is
+      // ratio (p < n) or exactly 1 (use_ratio[p] = 1 or 0), so the product equals ratio^n as
+      // computed one multiplication at a time.
+      const double ratio = w * k.inverse_w_d;
+      double fn = ratio;
+#pragma GCC unroll 16
+      for (int p = 1; p < kMaxStressPower; ++p) fn *= k.use_ratio[static_cast<std::size_t>(p)] * ratio + (1.0 - k.use_ratio[static_cast<std::size_t>(p)]);
+      txx += fn * (a.artificial_stress[0] + artificial[3 * b]);
+      tyy += fn * (a.artificial_stress[1] + artificial[3 * b + 1]);
+      txy += fn * (a.artificial_stress[2] + artificial[3 * b + 2]);
+    }
+    const double fx = txx * gx + txy * gy;
+    const double fy = txy * gx + tyy * gy;
+    c.ax[m] = m_b * fx;
+    c.ay[m] = m_b * fy;
+    c.de[m] = 0.5 * m_b * (dvx * fx + dvy * fy);
+    if constexpr (kGradient) {
+      const double volume = m_b / rho_b;
+      c.lxx[m] = volume * dvx * gx;
+      c.lxy[m] = volume * dvx * gy;
+      c.lyx[m] = volume * dvy * gx;
+      c.lyy[m] = volume * dvy * gy;
+    }
+    if constexpr (kXsph) {
+      const double weight = m_b * w * inverse_rhobar;
+      c.sx[m] = weight * dvx;
+      c.sy[m] = weight * dvy;
+    }
+  }
+}
 
 // One instantiation per combination of pair terms: the flags are compile-time, so a term that is
 // off costs nothing in the loop.
@@ -15,83 +112,53 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
               std::size_t end) {
   const double h = kernel.h;
   const double support2 = kernel.support() * kernel.support();
-  const double eta2h2 = settings.eta2 * h * h;
-  const double inverse_w_d = kArtificialStress ? 1.0 / kernel.value(settings.spacing) : 0.0;
+  Constants constants{h, 1.0 / h, 1e-12 * h * h, settings.eta2 * h * h,
+                      kArtificialStress ? 1.0 / kernel.value(settings.spacing) : 0.0, {}};
+  for (int p = 0; p < kMaxStressPower; ++p) constants.use_ratio[static_cast<std::size_t>(p)] = p < settings.artificial_stress_n ? 1.0 : 0.0;
   const std::int32_t* neighbour = view.neighbours->neighbours();
-  const double min_r2 = 1e-12 * h * h;
-  const double inverse_h = 1.0 / h;  // two particles on one spot: no division by zero
   long pairs = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : pairs)
   for (std::size_t a = begin; a < end; ++a) {
+    Centre centre{view.velocity[a], view.stress_over_density2[a], Vec3::Zero(), view.density[a], view.sound_speed[a]};
+    if constexpr (kArtificialStress) centre.artificial_stress = view.artificial_stress[a];
     const Vec2 xa = view.position[a];
-    const Vec2 va = view.velocity[a];
-    const Vec3 ta = view.stress_over_density2[a];
-    const double rho_a = view.density[a];
-    const double c_a = view.sound_speed[a];
-    Vec3 ra = Vec3::Zero();
-    if constexpr (kArtificialStress) ra = view.artificial_stress[a];
     double ax = 0, ay = 0, drho = 0, de = 0;
     double lxx = 0, lxy = 0, lyx = 0, lyy = 0, sx = 0, sy = 0;
-    for (std::int32_t k = view.neighbours->begin(a); k < view.neighbours->end(a); ++k) {
-      const auto b = static_cast<std::size_t>(neighbour[k]);
-      const double dx = xa.x() - view.position[b].x();
-      const double dy = xa.y() - view.position[b].y();
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= support2) continue;  // a Verlet-skin candidate (well predicted: cheaper than computing it)
-      ++pairs;
-      const double r = std::sqrt(std::max(r2, min_r2));
-      const CubicSpline::Pair w_ab = kernel.pair(r, inverse_h);
-      const double gx = w_ab.derivative_over_r * dx, gy = w_ab.derivative_over_r * dy;  // grad_a W_ab
-      const double dvx = va.x() - view.velocity[b].x();
-      const double dvy = va.y() - view.velocity[b].y();
-      const double m_b = view.mass[b];
-      const double rho_b = view.density[b];
-      const double inverse_rhobar = 2.0 / (rho_a + rho_b);
-      // Continuity: d rho_a / dt = sum_b m_b v_ab . grad_a W_ab.
-      drho += m_b * (dvx * gx + dvy * gy);
-      // Momentum bracket T_ab = sigma_a / rho_a^2 + sigma_b / rho_b^2 - Pi_ab I [+ (R_a + R_b) f^n].
-      const Vec3& tb = view.stress_over_density2[b];
-      double txx = ta[0] + tb[0], tyy = ta[1] + tb[1], txy = ta[2] + tb[2];
-      if constexpr (kViscosity) {
-        // Only approaching pairs (v_ab . r_ab < 0) feel it: mu = 0 otherwise, so Pi = 0, without a branch.
-        const double vr = std::min(dvx * dx + dvy * dy, 0.0);
-        const double mu = h * vr / (r2 + eta2h2);
-        const double cbar = 0.5 * (c_a + view.sound_speed[b]);
-        const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) * inverse_rhobar;
-        txx -= pi_ab;
-        tyy -= pi_ab;
+    Chunk c;
+    for (std::int32_t first = view.neighbours->begin(a); first < view.neighbours->end(a); first += kChunk) {
+      const std::int32_t last = std::min(first + kChunk, view.neighbours->end(a));
+      // Compaction without a branch: the skin's extra candidates fail the cut-off unpredictably,
+      // and a mispredicted branch costs more than keeping the slot and not counting it.
+      int count = 0;
+      for (std::int32_t k = first; k < last; ++k) {
+        const std::int32_t b = neighbour[k];
+        const double dx = xa.x() - view.position[b].x();
+        const double dy = xa.y() - view.position[b].y();
+        const double r2 = dx * dx + dy * dy;
+        c.b[count] = b;
+        c.dx[count] = dx;
+        c.dy[count] = dy;
+        c.r2[count] = r2;
+        count += r2 < support2 ? 1 : 0;
       }
-      const double w = w_ab.value;
-      if constexpr (kArtificialStress) {
-        const double ratio = w * inverse_w_d;
-        double fn = ratio;
-        for (int p = 1; p < settings.artificial_stress_n; ++p) fn *= ratio;
-        const Vec3& rb = view.artificial_stress[b];
-        txx += fn * (ra[0] + rb[0]);
-        tyy += fn * (ra[1] + rb[1]);
-        txy += fn * (ra[2] + rb[2]);
-      }
-      // Momentum: dv_a/dt = sum_b m_b T_ab . grad_a W_ab.
-      const double fx = txx * gx + txy * gy;
-      const double fy = txy * gx + tyy * gy;
-      ax += m_b * fx;
-      ay += m_b * fy;
-      // Energy, the form that conserves sum m (v^2/2 + e) exactly with the momentum equation:
-      // de_a/dt = -1/2 sum_b m_b v_ab . (T_ab . grad_a W_ab) (= the pressure and viscous terms of
-      // physics.md plus the deviatoric work written pairwise).
-      de -= 0.5 * m_b * (dvx * fx + dvy * fy);
-      if constexpr (kGradient) {
-        // (grad v)_a = sum_b (m_b / rho_b) (v_b - v_a) (x) grad_a W_ab.
-        const double volume = m_b / rho_b;
-        lxx -= volume * dvx * gx;
-        lxy -= volume * dvx * gy;
-        lyx -= volume * dvy * gx;
-        lyy -= volume * dvy * gy;
-      }
-      if constexpr (kXsph) {
-        const double weight = m_b * w * inverse_rhobar;
-        sx -= weight * dvx;
-        sy -= weight * dvy;
+      pairs += count;
+      pairTerms<kGradient, kViscosity, kArtificialStress, kXsph>(view, kernel, settings, centre, constants, count, c);
+      // Sums in neighbour order: the result does not depend on the vector width or thread count.
+      for (int m = 0; m < count; ++m) {
+        drho += c.drho[m];
+        ax += c.ax[m];
+        ay += c.ay[m];
+        de -= c.de[m];
+        if constexpr (kGradient) {
+          lxx -= c.lxx[m];
+          lxy -= c.lxy[m];
+          lyx -= c.lyx[m];
+          lyy -= c.lyy[m];
+        }
+        if constexpr (kXsph) {
+          sx -= c.sx[m];
+          sy -= c.sy[m];
+        }
       }
     }
     view.acceleration[a] = {ax, ay};

@@ -37,6 +37,12 @@ CellGrid buildCellGrid(const Eigen::Vector2d* positions, std::size_t count, doub
   grid.particles.resize(count);
   std::vector<std::int32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
   for (std::size_t i = 0; i < count; ++i) grid.particles[static_cast<std::size_t>(fill[cell_of[i]]++)] = static_cast<std::int32_t>(i);
+  grid.sorted_x.resize(count);
+  grid.sorted_y.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    grid.sorted_x[k] = positions[static_cast<std::size_t>(grid.particles[k])].x();
+    grid.sorted_y[k] = positions[static_cast<std::size_t>(grid.particles[k])].y();
+  }
   return grid;
 }
 

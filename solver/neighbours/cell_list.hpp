@@ -14,6 +14,7 @@ struct CellGrid {
   int nx = 0, ny = 0;
   std::vector<std::int32_t> cell_start;  // nx*ny + 1 offsets into `particles`
   std::vector<std::int32_t> particles;   // particle indices, grouped by cell
+  std::vector<double> sorted_x, sorted_y;  // their coordinates in the same order (contiguous scans)
 
   int cellX(double x) const { return static_cast<int>((x - origin.x()) / cell_size); }
   int cellY(double y) const { return static_cast<int>((y - origin.y()) / cell_size); }

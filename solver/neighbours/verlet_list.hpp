@@ -30,7 +30,8 @@ class VerletList {
   std::vector<std::int32_t> offsets_{0};
   std::vector<std::int32_t> neighbours_;
   std::vector<Eigen::Vector2d> reference_;  // positions at the last build
-  std::vector<std::vector<std::int32_t>> buffers_;  // one per thread, kept between builds
+  std::vector<std::vector<std::int32_t>> buffers_;  // one per thread, kept between builds (size = capacity)
+  std::vector<std::size_t> used_;                   // entries of each buffer filled by the last build
   long builds_ = 0;
 };
 

@@ -1,0 +1,239 @@
+// SPDX-License-Identifier: MIT
+// crater_bench: the paper scene at several particle spacings and thread counts, each case one
+// `crater simulate` child process (so peak memory is per case), collected into one JSON file
+// with the machine, the commit and how busy the rest of the machine was during each case.
+#include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "crater/atomic_file.hpp"
+#include "crater/version.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+// Busy CPU time of the whole machine (all cores), in seconds, from /proc/stat.
+double machineBusySeconds() {
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  long long user = 0, nice = 0, system = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
+  in >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal;
+  return static_cast<double>(user + nice + system + irq + softirq + steal) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// Waits until the rest of the machine has used less than 0.1 core for `seconds`; gives up after
+// `patience` seconds and says so (the case is then marked as measured on a busy machine).
+bool waitQuiet(double seconds, double patience) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(patience);
+  while (std::chrono::steady_clock::now() < give_up) {
+    const double before = machineBusySeconds();
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    if ((machineBusySeconds() - before) / seconds < 0.1) return true;
+  }
+  return false;
+}
+
+struct Child {
+  int status = -1;
+  double wall_s = 0, cpu_s = 0, foreign_cores = 0;
+  long max_rss_kib = 0;
+};
+
+Child runChild(const std::vector<std::string>& argv, const fs::path& log) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  const double busy_before = machineBusySeconds();
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  Child child;
+  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) {
+    posix_spawn_file_actions_destroy(&actions);
+    return child;
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  rusage usage{};
+  wait4(pid, &child.status, 0, &usage);
+  child.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  child.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  child.foreign_cores = std::max(0.0, (machineBusySeconds() - busy_before - child.cpu_s) / child.wall_s);
+  child.max_rss_kib = usage.ru_maxrss;
+  return child;
+}
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+template <class T>
+std::vector<T> parseList(const std::string& text) {
+  std::vector<T> values;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) values.push_back(static_cast<T>(std::stod(item)));
+  return values;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"crater_bench: the paper scene over particle spacings x thread counts -> JSON (ns per particle-step, stage shares, memory)"};
+  std::string scene = std::string(CRATER_SOURCE_DIR) + "/designs/scenes/sphere-plate.json";
+  std::string crater = CRATER_BINARY;
+  std::string spacings_text = "0.2,0.1,0.05,0.025", threads_text = "1,2";
+  double window_us = 1.0;
+  bool full = true;
+  double quiet_s = 3, patience_s = 600;
+  std::string out = std::string(CRATER_SOURCE_DIR) + "/results/bench/bench.json";
+  app.add_option("--scene", scene, "scene file (default: the paper scene)");
+  app.add_option("--crater", crater, "crater executable to measure");
+  app.add_option("--spacings", spacings_text, "particle spacings d in mm, comma-separated")->capture_default_str();
+  app.add_option("--threads", threads_text, "OpenMP thread counts, comma-separated")->capture_default_str();
+  app.add_option("--window-us", window_us,
+                 "simulated time of the size sweep, us from first contact (the same physical window at every size)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_flag("--full,!--no-full", full, "also run the whole paper scene (d = 0.1 mm, 8 us) at each thread count")
+      ->capture_default_str();
+  app.add_option("--quiet-seconds", quiet_s, "before each case wait until the machine was idle this long (0: don't wait)")
+      ->capture_default_str();
+  app.add_option("--patience", patience_s, "give up waiting for a quiet machine after this many seconds")->capture_default_str();
+  app.add_option("--out", out, "where the JSON goes")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  struct Case {
+    double spacing_mm, end_us;
+    int threads;
+    std::string kind;
+  };
+  std::vector<Case> cases;
+  const auto spacings = parseList<double>(spacings_text);
+  const auto thread_counts = parseList<int>(threads_text);
+  for (const double d : spacings)
+    for (const int t : thread_counts) cases.push_back({d, window_us, t, "window"});
+  if (full)
+    for (const int t : thread_counts) cases.push_back({0.1, 8.0, t, "paper"});
+
+  const fs::path scratch = fs::temp_directory_path() / ("crater-bench-" + std::to_string(getpid()));
+  json results = json::array();
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const Case& bench_case = cases[c];
+    const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
+    const fs::path dir = scratch / ("case" + std::to_string(c));
+    fs::create_directories(dir);
+    const std::string end = formatNumber(bench_case.end_us);
+    const std::vector<std::string> command{crater, "simulate", scene,
+                                           "--set", "/resolution/spacing/value=" + formatNumber(bench_case.spacing_mm),
+                                           "--set", "/end_time/value=" + end,
+                                           "--set", "/output/snapshots/value=[0," + end + "]",
+                                           "--threads", std::to_string(bench_case.threads),
+                                           "--out", (dir / "run").string()};
+    std::cerr << "[" << c + 1 << "/" << cases.size() << "] d = " << bench_case.spacing_mm << " mm, "
+              << bench_case.end_us << " us, " << bench_case.threads << " thread(s)" << (quiet ? "" : " (machine busy)") << " ... "
+              << std::flush;
+    const Child child = runChild(command, dir / "stderr.txt");
+    json entry{{"kind", bench_case.kind}, {"spacing_mm", bench_case.spacing_mm}, {"end_time_us", bench_case.end_us},
+               {"threads", bench_case.threads}, {"process_wall_s", child.wall_s}, {"process_cpu_s", child.cpu_s},
+               {"peak_rss_kib", child.max_rss_kib}, {"foreign_load_cores", child.foreign_cores},
+               {"started_on_quiet_machine", quiet}};
+    std::ifstream record_file(dir / "run" / "run.json");
+    if (child.status != 0 || !record_file) {
+      entry["status"] = "failed";
+      std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
+      results.push_back(entry);
+      continue;
+    }
+    const json record = json::parse(record_file);
+    const double particles = record["particles"].get<double>();
+    const double steps = record["steps"].get<double>();
+    double stage_total = 0;
+    for (const auto& [stage, seconds] : record["stage_times_s"].items()) stage_total += seconds.get<double>();
+    json shares = json::object();
+    for (const auto& [stage, seconds] : record["stage_times_s"].items())
+      shares[stage] = stage_total > 0 ? seconds.get<double>() / stage_total : 0.0;
+    entry.update({{"status", record["status"]}, {"particles", record["particles"]}, {"steps", record["steps"]},
+                  {"wall_time_s", record["wall_time_s"]}, {"ns_per_particle_step", record["ns_per_particle_step"]},
+                  {"pairs_per_particle", record["pairs_per_particle"]}, {"neighbour_builds", record["neighbour_builds"]},
+                  {"bytes_per_particle_store", record["bytes_per_particle"]},
+                  {"peak_rss_bytes_per_particle", 1024.0 * static_cast<double>(child.max_rss_kib) / particles},
+                  {"stage_times_s", record["stage_times_s"]}, {"stage_shares", shares},
+                  {"metrics", record["metrics"]}});
+    (void)steps;
+    std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step, " << record["wall_time_s"].get<double>()
+              << " s\n";
+    results.push_back(entry);
+  }
+  fs::remove_all(scratch);
+
+  // Derived: thread speed-up per size, and how flat the cost per particle-step is over sizes.
+  json summary = json::object();
+  for (const int t : thread_counts) {
+    double lo = 1e300, hi = 0;
+    for (const auto& r : results)
+      if (r["kind"] == "window" && r["threads"] == t && r["status"] == "completed") {
+        lo = std::min(lo, r["ns_per_particle_step"].get<double>());
+        hi = std::max(hi, r["ns_per_particle_step"].get<double>());
+      }
+    if (hi > 0) summary["cost_spread_over_sizes_threads_" + std::to_string(t)] = hi / lo;
+  }
+  json speedups = json::array();
+  for (const auto& a : results)
+    for (const auto& b : results)
+      if (a["kind"] == b["kind"] && a["spacing_mm"] == b["spacing_mm"] && a["end_time_us"] == b["end_time_us"] &&
+          a["threads"] == 1 && b["threads"].get<int>() > 1 && a["status"] == "completed" && b["status"] == "completed")
+        speedups.push_back({{"kind", a["kind"]}, {"spacing_mm", a["spacing_mm"]}, {"threads", b["threads"]},
+                            {"speedup", a["wall_time_s"].get<double>() / b["wall_time_s"].get<double>()}});
+  summary["thread_speedup"] = speedups;
+
+  const json report{{"schema", "crater-bench/1"},
+                    {"crater_version", crater::kVersion},
+                    {"crater_revision", crater::kRevision},
+                    {"date_utc", [] {
+                       const std::time_t now = std::time(nullptr);
+                       char text[32];
+                       std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+                       return std::string(text);
+                     }()},
+                    {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
+                    {"scene", scene},
+                    {"protocol", "each case one `crater simulate` process; window cases simulate the first window_us of the "
+                                 "impact at every size, paper cases the whole 8 us at d = 0.1 mm; ns_per_particle_step = "
+                                 "stepping wall time / (particles x steps)"},
+                    {"window_us", window_us},
+                    {"cases", results},
+                    {"summary", summary}};
+  fs::create_directories(fs::path(out).parent_path());
+  crater::writeFileAtomic(out, report.dump(2) + "\n");
+  std::cerr << "wrote " << out << "\n";
+  return 0;
+}
