@@ -157,7 +157,7 @@ TEST_CASE("the report flags where the local +-5 % PC and the global ST disagree"
   CHECK(tables.find("Sobol indices S1, ST (N = 1024") != std::string::npos);
 }
 
-TEST_CASE("the bootstrap seed makes the report reproducible; another seed changes only the intervals", "[study][sobol]") {
+TEST_CASE("the bootstrap seed makes the report reproducible, another seed changes only the intervals", "[study][sobol]") {
   json design = designOver({uniform(-kPi, kPi), uniform(-kPi, kPi), uniform(-kPi, kPi)}, 256, {"f"});
   design["seed"] = 7;
   const json first = reportOf(design, ishigami), again = reportOf(design, ishigami);

@@ -54,24 +54,26 @@ bool waitForRecords(const fs::path& out, int count, double timeout_s) {
 
 TEST_CASE("a sobol campaign through the command model: store, report, tables and plot", "[study][sobol][campaign]") {
   const fs::path dir = scratch("sobol-command");
-  const fs::path design = writeDesign(dir, sobolDesign(64));
+  const fs::path design = writeDesign(dir, sobolDesign(32));
   REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()), dir / "run.log") == 0);
   const json report = readJson(dir / "out/report.json");
   CHECK(report["kind"] == "sobol");
-  CHECK(report["runs"]["unique"] == 64 * 4 + 5);
-  CHECK(report["runs"]["completed"] == 64 * 4 + 5);
+  CHECK(report["runs"]["unique"] == 32 * 4 + 5);
+  CHECK(report["runs"]["completed"] == 32 * 4 + 5);
   // linear = 3 V + 2 W: S_V = 9 Var V / (9 Var V + 4 Var W), the same for S1 and ST.
   const double var_v = 2800.0 * 2800.0 / 12, var_w = 1.0 / 12;
   const double exact_w = 4 * var_w / (9 * var_v + 4 * var_w);
   CHECK(indices(report, "linear", "velocity")["S1"].get<double>() == Approx(1 - exact_w).margin(0.02));
   CHECK(indices(report, "linear", "velocity")["ST"].get<double>() == Approx(1 - exact_w).margin(0.02));
   CHECK(indices(report, "linear", "thickness")["ST"].get<double>() == Approx(exact_w).margin(1e-6));
-  // q = 1.5 V^1.2 W^0.3 is dominated by V over these ranges; the local PC says the opposite of nothing.
+  CHECK(indices(report, "linear", "velocity")["S1_interval"][0].get<double>() <= 1 - exact_w);
+  CHECK(1 - exact_w <= indices(report, "linear", "velocity")["S1_interval"][1].get<double>());
+  // q = 1.5 V^1.2 W^0.3 is dominated by V over these ranges; the local EI at the midpoint is near the exponent.
   CHECK(indices(report, "q", "velocity")["ST"].get<double>() > 0.9);
   CHECK(indices(report, "q", "velocity")["local"]["EI"].get<double>() == Approx(1.2).epsilon(2e-3));
   const std::string log = readText(dir / "run.log");
-  CHECK(log.find("[261/261]") != std::string::npos);
-  CHECK(log.find("Sobol indices S1, ST (N = 64") != std::string::npos);
+  CHECK(log.find("[133/133]") != std::string::npos);
+  CHECK(log.find("Sobol indices S1, ST (N = 32") != std::string::npos);
   CHECK(log.find("Per output") != std::string::npos);
   if (fs::exists("/usr/bin/python3")) {
     // The campaign draws the report with plot/plot_sobol.py (a failure there would only be a warning).
