@@ -31,6 +31,7 @@ else
   list_opts=(-o "Dir::Etc::SourceList=$prefix/deb-src.list" -o "Dir::Etc::SourceParts=/dev/null")
 fi
 cd "$prefix"
+mkdir -p "$prefix/lists/partial"
 if ! ls -d lammps-*/ >/dev/null 2>&1; then
   apt-get "${list_opts[@]}" -o "Dir::State::Lists=$prefix/lists" update -qq
   apt-get "${list_opts[@]}" -o "Dir::State::Lists=$prefix/lists" source --download-only lammps >/dev/null
