@@ -58,7 +58,8 @@ TEST_CASE("paper2012 expands to 12 base points and 60 distinct runs", "[study][d
 TEST_CASE("quick.json is valid and coarse", "[study][design]") {
   const Design design = loadDesign(fs::path(CRATER_SOURCE_DIR) / "designs/campaigns/quick.json");
   const Plan plan = expandDesign(design);
-  CHECK(plan.uniqueCount() == 60);
+  // 12 base points x (1 + 2 factors x 2 sides) OAT runs, plus 3 lattice-shifted copies of each base run (noise floor).
+  CHECK(plan.uniqueCount() == 60 + 12 * 3);
   CHECK(plan.runs[0].document["resolution"]["spacing"]["value"].get<double>() >= 0.25);
 }
 
