@@ -6,7 +6,8 @@
 
 namespace crater {
 
-// Writes `content` to `path` atomically; throws std::runtime_error with the path and errno text.
+// Writes `content` to `path` atomically; throws OutputError (a std::runtime_error) naming the path
+// and the errno text (e.g. "No space left on device"); the temporary file is removed on failure.
 void writeFileAtomic(const std::filesystem::path& path, const std::string& content);
 
 // A temporary sibling name for `path` (same folder, so rename is atomic).

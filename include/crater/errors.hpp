@@ -8,6 +8,7 @@ namespace crater {
 
 inline constexpr int kExitInputError = 2;
 inline constexpr int kExitSimulationError = 3;
+inline constexpr int kExitOutputError = 4;
 
 // Bad input: names the file, the JSON pointer inside it and the problem, in one line.
 class InputError : public std::runtime_error {
@@ -26,6 +27,13 @@ class InputError : public std::runtime_error {
     return where + ": " + problem;
   }
   std::string file_, json_path_, problem_;
+};
+
+// Output that could not be written (full disk, unwritable or read-only folder): the message names
+// the file and what failed ("cannot write 'OUT/run.json.tmp.12': No space left on device").
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // A run that went non-finite or whose time step collapsed: where and what.

@@ -6,6 +6,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "crater/scene.hpp"
 
@@ -33,5 +34,8 @@ struct RunResult {
 // and renamed, so a killed run never leaves a file that looks complete. Does not throw for a
 // simulation that breaks (non-finite, dt collapse): that is a failed RunResult with exit code 3.
 RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, const RunOptions& options = {});
+
+// The keys of run.json "metrics" (crater_diameter_mm, ...): what a campaign design on the sph model may name.
+const std::vector<std::string>& runMetricNames();
 
 }  // namespace crater

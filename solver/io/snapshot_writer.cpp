@@ -3,11 +3,14 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 #include "crater/atomic_file.hpp"
+#include "crater/errors.hpp"
 #include "crater/version.hpp"
 
 namespace crater {
@@ -15,6 +18,13 @@ namespace {
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error("HDF5: cannot " + what);
+}
+
+// An HDF5 failure as an OutputError naming the file (and the system's reason when it left one: a
+// full disk shows as ENOSPC from HDF5's POSIX driver).
+[[noreturn]] void failWriting(const std::filesystem::path& file, const std::string& what, int saved_errno) {
+  throw OutputError(what + " in '" + file.string() + "'" +
+                    (saved_errno != 0 ? std::string(": ") + std::strerror(saved_errno) : std::string()));
 }
 
 void writeStringAttribute(hid_t object, const std::string& name, const std::string& value) {
@@ -61,25 +71,50 @@ std::string joinedBodies(const Scene& scene, bool materials) {
 
 SnapshotWriter::SnapshotWriter(const std::filesystem::path& out_dir, const Scene& scene) : out_dir_(out_dir) {
   h5_temporary_ = temporarySibling(out_dir / "snapshots.h5");
+  // HDF5 (1.10) closes files left open at exit and crashes on one whose flush failed (full disk):
+  // no exit handler (must precede the library's first use; our files are all closed explicitly).
+  static const bool no_exit_handler [[maybe_unused]] = H5dont_atexit() >= 0;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions, not printed
+  errno = 0;
   file_ = H5Fcreate(h5_temporary_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create '" + h5_temporary_.string() + "'");
+  if (file_ < 0) failWriting(h5_temporary_, "HDF5: cannot create the file", errno);
   const auto file = static_cast<hid_t>(file_);
-  writeStringAttribute(file, "crater_version", kVersion);
-  writeStringAttribute(file, "scene_name", scene.name);
-  writeNumberAttribute(file, "spacing_m", scene.spacing, H5T_NATIVE_DOUBLE);
-  writeNumberAttribute(file, "smoothing_length_m", scene.smoothingLength(), H5T_NATIVE_DOUBLE);
-  writeStringAttribute(file, "body_names", joinedBodies(scene, false));
-  writeStringAttribute(file, "body_materials", joinedBodies(scene, true));
-  const hid_t group = H5Gcreate2(file, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  H5Gclose(group);
+  try {
+    writeStringAttribute(file, "crater_version", kVersion);
+    writeStringAttribute(file, "scene_name", scene.name);
+    writeNumberAttribute(file, "spacing_m", scene.spacing, H5T_NATIVE_DOUBLE);
+    writeNumberAttribute(file, "smoothing_length_m", scene.smoothingLength(), H5T_NATIVE_DOUBLE);
+    writeStringAttribute(file, "body_names", joinedBodies(scene, false));
+    writeStringAttribute(file, "body_materials", joinedBodies(scene, true));
+    const hid_t group = H5Gcreate2(file, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (group < 0) throw std::runtime_error("HDF5: cannot create group snapshots");
+    H5Gclose(group);
+  } catch (const std::runtime_error& error) {
+    const int saved = errno;
+    H5Fclose(file);
+    file_ = -1;
+    failWriting(h5_temporary_, error.what(), saved);
+  }
 }
 
 SnapshotWriter::~SnapshotWriter() {
-  if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
+  // After a failed write (full disk) closing would flush again and fail, leaving HDF5 (1.10) with a
+  // half-closed file it crashes on at exit; the temporary stays as it is, with what was flushed.
+  if (file_ >= 0 && !failed_) H5Fclose(static_cast<hid_t>(file_));
 }
 
 void SnapshotWriter::write(const ParticleStore& store, double time_s, long step) {
+  errno = 0;
+  try {
+    writeGroup(store, time_s, step);
+  } catch (const std::runtime_error& error) {
+    const int saved = errno;
+    failed_ = true;
+    failWriting(h5_temporary_, error.what() + std::string(" (snapshot ") + std::to_string(times_.size()) + ")", saved);
+  }
+}
+
+void SnapshotWriter::writeGroup(const ParticleStore& store, double time_s, long step) {
   char name[32];
   std::snprintf(name, sizeof name, "snapshots/%04zu", times_.size());
   const hid_t group = H5Gcreate2(static_cast<hid_t>(file_), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -130,8 +165,10 @@ void SnapshotWriter::write(const ParticleStore& store, double time_s, long step)
 
 void SnapshotWriter::finish() {
   if (file_ < 0) return;
-  check(H5Fclose(static_cast<hid_t>(file_)), "close snapshots.h5");
+  errno = 0;
+  const herr_t closed = H5Fclose(static_cast<hid_t>(file_));
   file_ = -1;
+  if (closed < 0) failWriting(h5_temporary_, "HDF5: cannot close the file", errno);
   std::ostringstream xdmf;
   xdmf << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
        << "  <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";

@@ -18,13 +18,14 @@ class SnapshotWriter {
   SnapshotWriter(const SnapshotWriter&) = delete;
   SnapshotWriter& operator=(const SnapshotWriter&) = delete;
 
-  // Writes every field of `store` marked for output.
+  // Writes every field of `store` marked for output; OutputError naming the file when it cannot.
   void write(const ParticleStore& store, double time_s, long step);
   // Closes the HDF5 file, writes the XDMF, renames both to their final names.
   void finish();
   std::size_t count() const { return times_.size(); }
 
  private:
+  void writeGroup(const ParticleStore& store, double time_s, long step);
   struct Written {
     std::string name;
     std::size_t components;
@@ -32,6 +33,7 @@ class SnapshotWriter {
   };
   std::filesystem::path out_dir_, h5_temporary_;
   long long file_ = -1;  // hid_t
+  bool failed_ = false;  // a write failed: the file is left alone (see the destructor)
   std::vector<double> times_;
   std::vector<std::size_t> sizes_;
   std::vector<std::vector<Written>> written_;

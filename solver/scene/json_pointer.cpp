@@ -17,6 +17,11 @@ Override parseOverride(const std::string& text) {
     result.value = nlohmann::json::parse(value);
   } catch (const nlohmann::json::parse_error&) {
     result.value = value;  // a bare word such as a material name
+    try {
+      (void)result.value.dump();  // JSON strings are UTF-8; a shell can pass any bytes
+    } catch (const nlohmann::json::type_error&) {
+      throw InputError("--set", result.pointer, "the value is not valid UTF-8 text");
+    }
   }
   return result;
 }

@@ -31,6 +31,20 @@ nlohmann::json readJsonFile(const std::filesystem::path& path) {
     throw InputError(path.string(), "",
                      "JSON syntax error at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
                          message);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e999): nlohmann names the literal, not where it is.
+    std::string message = e.what();
+    const auto quote = message.find('\'');
+    const std::string literal = quote == std::string::npos ? "" : message.substr(quote + 1, message.rfind('\'') - quote - 1);
+    const std::size_t offset = literal.empty() ? std::string::npos : text.find(literal);
+    std::string where;
+    if (offset != std::string::npos) {
+      const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n');
+      const std::size_t line_start = offset == 0 ? std::string::npos : text.rfind('\n', offset - 1);
+      const std::size_t column = line_start == std::string::npos ? offset + 1 : offset - line_start;
+      where = " at line " + std::to_string(line) + ", column " + std::to_string(column);
+    }
+    throw InputError(path.string(), "", "number out of range" + where + ": '" + literal + "' does not fit a double");
   }
 }
 

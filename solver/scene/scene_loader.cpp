@@ -213,6 +213,8 @@ Scene parseScene(const nlohmann::json& document, const std::string& file) {
   if (const auto* limits = root.optionalChild("limits")) {
     ObjectReader reader(*limits, file, "/limits");
     scene.max_particles = reader.number("max_particles", 0);
+    // 0 means "from free memory"; above 1e9 particles (a terabyte) is a typo, not a machine.
+    requireRange(scene.max_particles, 0, 1e9, file, "/limits/max_particles", true);
     reader.finish();
   }
   // Memory guard: about 1 KiB per particle with every effect on; leave half the free memory.

@@ -133,6 +133,9 @@ Setup prepare(const CampaignOptions& options, std::optional<CampaignLock>& lock)
     self_contained = selfContainedDesign(options.design_file);
   }
   Design design = parseDesign(self_contained, file);
+  // Expanded (every run's pointers and scene checked) before the folder is looked at, created or
+  // locked: a bad design leaves no folder behind and an existing one untouched.
+  Plan plan = expandDesign(design);
   if (out.empty()) out = fs::path("results") / design.name;
   Store store(out);
   if (!options.resume && store.hasStudy()) {
@@ -148,7 +151,6 @@ Setup prepare(const CampaignOptions& options, std::optional<CampaignLock>& lock)
     }
   }
   lock.emplace(CampaignLock::acquire(out, std::cerr));
-  Plan plan = expandDesign(design);
   store.writeStudy(design, plan);
   Setup setup{std::move(design), std::move(plan), out, {}, 0};
   for (std::size_t i = 0; i < setup.plan.uniqueCount(); ++i) {
@@ -181,6 +183,12 @@ int runCampaign(const CampaignOptions& options) {
     } catch (const InputError& error) {
       std::cerr << "crater: error: " << error.what() << "\n";
       code = kExitInputError;
+    } catch (const OutputError& error) {
+      std::cerr << "crater: error: " << error.what() << "; no run record was touched: free space (or fix the folder's permissions) and run again\n";
+      code = kExitOutputError;
+    } catch (const fs::filesystem_error& error) {
+      std::cerr << "crater: error: " << error.what() << "\n";
+      code = kExitOutputError;
     } catch (const std::exception& error) {
       std::cerr << "crater: error: " << error.what() << "\n";
       code = 1;
@@ -241,6 +249,14 @@ int runCampaign(const CampaignOptions& options) {
         store.appendLog(hash, result.status + " in " + duration(result.wall_s) + (result.reason.empty() ? "" : ": " + result.reason));
       }
       store.clearRunning(hash);
+    } catch (const OutputError& error) {
+      // A full disk or an unwritable folder is no fault of the run: it stays unrecorded (rerun on
+      // resume) and the campaign stops handing out runs (see the listener).
+      result.status = "unrecorded";
+      result.reason = error.what();
+    } catch (const fs::filesystem_error& error) {
+      result.status = "unrecorded";
+      result.reason = error.what();
     } catch (const std::exception& error) {
       result.status = "failed";
       result.reason = std::string("engine error (run not recorded): ") + error.what();
@@ -250,10 +266,20 @@ int runCampaign(const CampaignOptions& options) {
   };
 
   std::size_t finished_now = 0, done = rank == 0 ? setup->already_done : 0, failed_now = 0;
+  std::string output_error;  // the first write that failed (full disk, unwritable folder)
   const Listener listener = [&](const TaskResult& result) {
     const std::size_t total = hashes.size();
     if (result.status == "interrupted") {
       std::cerr << "  run " << hashes[result.task].substr(0, 12) << " interrupted on rank " << result.rank << " (rerun on resume)\n";
+      return;
+    }
+    if (result.status == "unrecorded") {
+      std::cerr << "  run " << hashes[result.task].substr(0, 12) << " not recorded on rank " << result.rank << ": "
+                << result.reason << "\n";
+      if (output_error.empty()) {
+        output_error = result.reason;
+        requestStop();  // every further run would fail the same way
+      }
       return;
     }
     ++finished_now;
@@ -290,7 +316,12 @@ int runCampaign(const CampaignOptions& options) {
         if (record == nullptr) ++missing;
         else if (record->value("status", std::string()) != "completed") ++failed;
       }
-      if (stopFlag().load() || missing > 0) {
+      if (!output_error.empty()) {
+        std::cerr << "crater: error: cannot write the campaign folder: " << output_error << "; the " << hashes.size() - missing
+                  << " of " << hashes.size() << " run records written so far are kept; free space (or fix the folder's "
+                  << "permissions) and continue with `crater study resume " << setup->out.string() << "`\n";
+        code = kExitOutputError;
+      } else if (stopFlag().load() || missing > 0) {
         std::cerr << "crater: " << (stopFlag().load() ? "stopped" + (stopSignal() ? " by signal " + std::to_string(stopSignal()) : std::string())
                                                       : std::string("error: some runs could not be recorded (see above)"))
                   << ": " << hashes.size() - missing << " of " << hashes.size() << " runs recorded; continue with `crater study resume "
@@ -312,7 +343,13 @@ int runCampaign(const CampaignOptions& options) {
                                  {"runs_this_session", finished_now},
                                  {"sum_of_run_wall_times_s", run_time}};
         const json report = buildReport(design, setup->plan, records, provenance);
-        writeFileAtomic(store.reportFile(), report.dump(2) + "\n");
+        try {
+          writeFileAtomic(store.reportFile(), report.dump(2) + "\n");
+        } catch (const OutputError& error) {
+          throw OutputError(std::string(error.what()) + "; all " + std::to_string(hashes.size()) +
+                            " run records are kept: `crater study resume " + setup->out.string() +
+                            "` writes the report without rerunning anything");
+        }
         std::cout << formatReport(design, report) << std::flush;
         std::cerr << "crater: report written to " << store.reportFile().string() << " (wall time " << duration(wall) << ")\n";
         if (failed > 0) {
@@ -321,6 +358,9 @@ int runCampaign(const CampaignOptions& options) {
         }
         if (options.plot) plotReport(store.reportFile(), design.document.value("design_file", design.file), setup->out, std::cerr);
       }
+    } catch (const OutputError& error) {
+      std::cerr << "crater: error: " << error.what() << "\n";
+      code = kExitOutputError;
     } catch (const std::exception& error) {
       std::cerr << "crater: error: " << error.what() << "\n";
       code = 1;

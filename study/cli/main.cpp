@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // crater: parse the command line, run the chosen subcommand, map failures to exit codes.
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "crater/errors.hpp"
@@ -27,6 +28,12 @@ int main(int argc, char** argv) {
   } catch (const crater::InputError& e) {
     std::cerr << "crater: error: " << e.what() << "\n";
     return crater::kExitInputError;
+  } catch (const crater::OutputError& e) {  // full disk, unwritable folder: what was written stays
+    std::cerr << "crater: error: " << e.what() << "\n";
+    return crater::kExitOutputError;
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "crater: error: " << e.what() << "\n";
+    return crater::kExitOutputError;
   } catch (const std::exception& e) {
     std::cerr << "crater: error: " << e.what() << "\n";
     return 1;

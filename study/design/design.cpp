@@ -9,6 +9,7 @@
 #include "crater/errors.hpp"
 #include "crater/json_reader.hpp"
 #include "crater/scene.hpp"
+#include "crater/simulate.hpp"
 
 namespace crater::study {
 namespace fs = std::filesystem;
@@ -224,6 +225,20 @@ Design parseDesign(const json& self_contained, const std::string& file) {
   if (const json* set = reader.optionalChild("set")) design.set = parseSet(*set, file);
   if (const json* factors = reader.optionalChild("factors")) design.factors = parseFactors(*factors, file);
   design.outputs = parseOutputs(reader.child("outputs"), file);
+  if (design.model.type == "sph") {
+    const std::vector<std::string>& known = runMetricNames();
+    for (std::size_t i = 0; i < design.outputs.size(); ++i) {
+      const std::string& metric = design.outputs[i].metric;
+      if (std::find(known.begin(), known.end(), metric) != known.end()) continue;
+      const std::string hint = didYouMean(metric, known);
+      std::string list;
+      for (const std::string& name : known) list += (list.empty() ? "" : ", ") + name;
+      const json& node = self_contained["outputs"][i];
+      throw InputError(file, "/outputs/" + std::to_string(i) + (node.is_object() ? "/metric" : ""),
+                       "unknown metric '" + metric + "' of the sph model" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                           "; known: " + list);
+    }
+  }
   design.run_time_limit_s = reader.has("run_time_limit") ? reader.quantity("run_time_limit", Dimension::time) : 0.0;
   if (design.run_time_limit_s < 0) reader.fail("run_time_limit", "must be positive");
   design.write_snapshots = reader.boolean("write_snapshots", false);

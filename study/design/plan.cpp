@@ -67,7 +67,39 @@ std::string runHash(const Design& design, const json& document) {
   return jsonHash({{"document", canonicalNumbers(document)}, {"model", design.model.identity()}, {"solver_version", kVersion}, {"solver_revision", kRevision}});
 }
 
+namespace {
+// Every pointer of `set` and of the factors must address a value of the base document of the kind
+// put there; checked before expansion so that the message names the design's own JSON path.
+void checkOverridePointers(const Design& design) {
+  json document = design.base;
+  for (const Override& override_value : design.set) {
+    try {
+      applyOverride(document, override_value, design.file);
+    } catch (const InputError& error) {
+      throw InputError(design.file, "/set", "'" + override_value.pointer + "': " + error.problem());
+    }
+  }
+  const json& factors = design.document.value("factors", json::array());
+  for (std::size_t i = 0; i < design.factors.size(); ++i) {
+    const Factor& factor = design.factors[i];
+    const bool single = i < factors.size() && factors[i].is_object() && factors[i].contains("pointer");
+    for (std::size_t j = 0; j < factor.pointers.size(); ++j) {
+      const std::string path = "/factors/" + std::to_string(i) + (single ? "/pointer" : "/pointers/" + std::to_string(j));
+      for (const json& level : factor.levels) {
+        json copy = document;
+        try {
+          applyOverride(copy, {factor.pointers[j], level}, design.file);
+        } catch (const InputError& error) {
+          throw InputError(design.file, path, "'" + factor.pointers[j] + "' with level " + level.dump() + ": " + error.problem());
+        }
+      }
+    }
+  }
+}
+}  // namespace
+
 Plan expandDesign(const Design& design) {
+  checkOverridePointers(design);
   Plan plan;
   plan.base_points = basePoints(design);
   design.method->expand(design, plan);

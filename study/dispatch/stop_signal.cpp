@@ -33,6 +33,7 @@ void installStopHandlers() {
 }
 
 const std::atomic<bool>& stopFlag() { return g_stop_requested; }
+void requestStop() { g_stop_requested.store(true); }
 int stopSignal() { return g_stop_signal.load(); }
 
 }  // namespace crater::study

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The `sph` model: our solver, in-process; run.json comes from simulate().
+#include "crater/errors.hpp"
 #include "crater/scene.hpp"
 #include "crater/simulate.hpp"
 #include "crater/study/design.hpp"
@@ -36,6 +37,10 @@ class SphModel final : public Model {
         outcome.failure = result.failure.empty() ? "simulation failed (exit code " + std::to_string(result.exit_code) + ")"
                                                  : result.failure;
       }
+    } catch (const OutputError&) {
+      throw;  // a full disk is not the run's failure: the campaign leaves it unrecorded and stops
+    } catch (const std::filesystem::filesystem_error&) {
+      throw;
     } catch (const std::exception& error) {
       outcome.status = RunStatus::failed;
       outcome.failure = std::string("simulate threw: ") + error.what();

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
-// The bad-input corpus: every malformed scene under scenes/ must give exit code 2, one line on
-// stderr naming the file, the JSON path and the problem (cases.json), no output folder, no crash.
+// The bad-input corpus: every malformed scene under scenes/ (cases.json) and campaign design under
+// designs/ (design_cases.json) must give exit code 2, one line on stderr naming the file, the JSON
+// path and the problem, no output folder (an existing campaign folder stays untouched), no crash.
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -36,6 +38,33 @@ Outcome runCrater(const std::string& arguments, const fs::path& scratch) {
   text << in.rdbuf();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text.str()};
 }
+
+// The expected substrings of a case: one string or a list of strings.
+std::vector<std::string> expectations(const nlohmann::json& value) {
+  if (value.is_string()) return {value.get<std::string>()};
+  return value.get<std::vector<std::string>>();
+}
+
+// Exit code 2 and exactly one line naming the file and holding every expected piece.
+void checkRejected(const Outcome& outcome, const fs::path& file, const nlohmann::json& expected) {
+  CHECK(outcome.exit_code == 2);
+  CHECK(std::count(outcome.stderr_text.begin(), outcome.stderr_text.end(), '\n') == 1);
+  CHECK_THAT(outcome.stderr_text, Catch::Contains(file.string()));
+  for (const std::string& piece : expectations(expected)) CHECK_THAT(outcome.stderr_text, Catch::Contains(piece));
+}
+
+// Every file under `root` with its content and modification time: equal snapshots mean untouched.
+std::map<std::string, std::pair<std::string, fs::file_time_type>> treeSnapshot(const fs::path& root) {
+  std::map<std::string, std::pair<std::string, fs::file_time_type>> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    std::stringstream text;
+    if (entry.is_regular_file()) text << std::ifstream(entry.path(), std::ios::binary).rdbuf();
+    files[fs::relative(entry.path(), root).string()] = {text.str(), entry.last_write_time()};
+  }
+  return files;
+}
+
+std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 }  // namespace
 
 TEST_CASE("every malformed scene fails with exit code 2 and one precise line", "[badinput]") {
@@ -49,11 +78,69 @@ TEST_CASE("every malformed scene fails with exit code 2 and one precise line", "
     fs::remove_all(out);
     const Outcome outcome = runCrater("simulate " + scene.string() + " --out " + out.string() + " --quiet", scratch);
     INFO("case " << item.key() << ": stderr was: " << outcome.stderr_text);
-    CHECK(outcome.exit_code == 2);
-    CHECK(std::count(outcome.stderr_text.begin(), outcome.stderr_text.end(), '\n') == 1);
-    CHECK_THAT(outcome.stderr_text, Catch::Contains(scene.string()) && Catch::Contains(item.value().get<std::string>()));
+    checkRejected(outcome, scene, item.value());
     CHECK_FALSE(fs::exists(out));
   }
+}
+
+TEST_CASE("the bad-input corpus holds at least 40 scenes and campaign designs", "[badinput]") {
+  const auto scenes = nlohmann::json::parse(std::ifstream(kHere / "cases.json"));
+  const auto designs = nlohmann::json::parse(std::ifstream(kHere / "design_cases.json"));
+  CHECK(scenes.size() + designs.size() >= 40);
+  std::size_t files = 0;  // and every file of the corpus has its expected error
+  for (const auto& entry : fs::directory_iterator(kHere / "designs")) files += entry.path().extension() == ".json";
+  CHECK(files == designs.size());
+}
+
+TEST_CASE("every malformed campaign design fails with exit code 2 and one precise line, creating no folder", "[badinput]") {
+  const auto cases = nlohmann::json::parse(std::ifstream(kHere / "design_cases.json"));
+  REQUIRE(cases.size() >= 40);
+  const fs::path scratch = scratchFor("designs");
+  for (const auto& item : cases.items()) {
+    const fs::path design = kHere / "designs" / (item.key() + ".json");
+    REQUIRE(fs::exists(design));
+    const fs::path out = scratch / ("out-" + item.key());
+    fs::remove_all(out);
+    const Outcome outcome = runCrater("study run " + quoted(design) + " --out " + quoted(out) + " --no-plot", scratch);
+    INFO("case " << item.key() << ": stderr was: " << outcome.stderr_text);
+    checkRejected(outcome, design, item.value());
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("a malformed campaign design leaves an existing campaign folder untouched", "[badinput]") {
+  const fs::path scratch = scratchFor("existing");
+  // A real campaign folder (study.json, runs/, records, report) from a shell one-liner model.
+  const nlohmann::json good = {
+      {"kind", "oat"},
+      {"name", "existing"},
+      {"model", {{"type", "command"}, {"argv", {"/bin/sh", "-c", "echo '{\"metrics\": {\"q\": 1}}' > results.json"}}}},
+      {"base_document", {{"inputs", {{"V", 1000.0}}}}},
+      {"parameters", {{{"name", "V"}, {"pointer", "/inputs/V"}}}},
+      {"outputs", {"q"}}};
+  std::ofstream(scratch / "good.json") << good.dump(2);
+  const fs::path out = scratch / "campaign";
+  const Outcome made = runCrater("study run " + quoted(scratch / "good.json") + " --out " + quoted(out) + " --no-plot", scratch);
+  INFO(made.stderr_text);
+  REQUIRE(made.exit_code == 0);
+  REQUIRE(fs::exists(out / "report.json"));
+  const auto before = treeSnapshot(out);
+
+  const auto cases = nlohmann::json::parse(std::ifstream(kHere / "design_cases.json"));
+  std::size_t index = 0;
+  for (const auto& item : cases.items()) {
+    const fs::path design = kHere / "designs" / (item.key() + ".json");
+    // --force (replace the folder's design) must not get further either; a few cases suffice.
+    for (const std::string verb : {"run", "run --force"}) {
+      if (verb != "run" && index % 10 != 0) continue;
+      const Outcome outcome =
+          runCrater("study " + verb + " " + quoted(design) + " --out " + quoted(out) + " --no-plot", scratch);
+      INFO("case " << item.key() << " (study " << verb << "): stderr was: " << outcome.stderr_text);
+      checkRejected(outcome, design, item.value());
+    }
+    ++index;
+  }
+  CHECK(treeSnapshot(out) == before);
 }
 
 TEST_CASE("bad --set overrides fail with exit code 2", "[badinput]") {
@@ -65,7 +152,8 @@ TEST_CASE("bad --set overrides fail with exit code 2", "[badinput]") {
   for (const Case& c : {Case{"/bodies/9/velocity/value/0=1", "addresses nothing"},
                         Case{"/bodies/0/material=1", "cannot set a string to a number"},
                         Case{"novalue", "expected POINTER=VALUE"},
-                        Case{"/resolution/spacing/value=oops", "cannot set a number to a string"}}) {
+                        Case{"/resolution/spacing/value=oops", "cannot set a number to a string"},
+                        Case{"/bodies/0/material=$(printf '\\377')", "the value is not valid UTF-8 text"}}) {
     const fs::path out = scratch / "out-set";
     fs::remove_all(out);
     const Outcome outcome = runCrater("simulate " + scene + " --set " + c.set + " --out " + out.string(), scratch);

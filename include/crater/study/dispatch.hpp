@@ -32,5 +32,7 @@ void runWorkQueue(const std::vector<std::size_t>& tasks, const Executor& execute
 void installStopHandlers();
 const std::atomic<bool>& stopFlag();
 int stopSignal();  // the signal that set the flag, 0 if none
+// Stops handing out runs without a signal (e.g. the disk is full): stopFlag() becomes true.
+void requestStop();
 
 }  // namespace crater::study
