@@ -105,6 +105,102 @@ std::vector<T> parseList(const std::string& text) {
   return values;
 }
 
+// "Loop time of T on P procs for S steps with A atoms" (the last one) from a LAMMPS log.
+json lammpsLoop(const fs::path& log) {
+  std::ifstream in(log);
+  json found;
+  for (std::string line; std::getline(in, line);) {
+    double seconds = 0;
+    long procs = 0, steps = 0, atoms = 0;
+    if (std::sscanf(line.c_str(), "Loop time of %lf on %ld procs for %ld steps with %ld atoms", &seconds, &procs, &steps,
+                    &atoms) == 4)
+      found = {{"loop_time_s", seconds}, {"procs", procs}, {"steps", steps}, {"particles", atoms},
+               {"ns_per_particle_step", 1e9 * seconds / (static_cast<double>(steps) * static_cast<double>(atoms))}};
+  }
+  return found;
+}
+
+std::string nowUtc() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+// MACHDYN's deck and our paper scene back to back: 1 rank vs 1 thread, then 2 ranks vs 2 threads.
+int versusMachdyn(const std::string& lmp, const std::string& crater, const std::string& scene, const std::string& deck,
+                  double quiet_s, double patience_s, const std::string& out) {
+  const fs::path scratch = fs::temp_directory_path() / ("crater-machdyn-" + std::to_string(getpid()));
+  json rows = json::array();
+  for (const int workers : {1, 2}) {
+    json row{{"workers", workers}};
+    {
+      const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
+      const fs::path dir = scratch / ("lammps" + std::to_string(workers));
+      fs::create_directories(dir);
+      std::vector<std::string> command;
+      if (workers > 1) command = {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(workers)};
+      for (const std::string& a : {lmp, std::string("-in"), deck, std::string("-log"), (dir / "log.lammps").string(),
+                                   std::string("-screen"), std::string("none"), std::string("-var"), std::string("dumpfinal"),
+                                   std::string("0")})
+        command.push_back(a);
+      std::cerr << "MACHDYN, " << workers << " MPI rank(s) ... " << std::flush;
+      const fs::path cwd = fs::current_path();
+      fs::current_path(dir);
+      const Child child = runChild(command, dir / "stderr.txt");
+      fs::current_path(cwd);
+      json loop = lammpsLoop(dir / "log.lammps");
+      if (child.status != 0 || loop.is_null()) {
+        std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
+        return 1;
+      }
+      loop["foreign_load_cores"] = child.foreign_cores;
+      loop["started_on_quiet_machine"] = quiet;
+      std::cerr << loop["ns_per_particle_step"].get<double>() << " ns/particle-step\n";
+      row["machdyn"] = loop;
+    }
+    {
+      const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
+      const fs::path dir = scratch / ("crater" + std::to_string(workers));
+      fs::create_directories(dir);
+      std::cerr << "Crater, " << workers << " thread(s) ... " << std::flush;
+      const Child child = runChild({crater, "simulate", scene, "--set", "/output/snapshots/value=[0,8]", "--threads",
+                                    std::to_string(workers), "--out", (dir / "run").string()},
+                                   dir / "stderr.txt");
+      std::ifstream record_file(dir / "run" / "run.json");
+      if (child.status != 0 || !record_file) {
+        std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
+        return 1;
+      }
+      const json record = json::parse(record_file);
+      row["crater"] = {{"wall_time_s", record["wall_time_s"]}, {"steps", record["steps"]}, {"particles", record["particles"]},
+                       {"ns_per_particle_step", record["ns_per_particle_step"]}, {"foreign_load_cores", child.foreign_cores},
+                       {"started_on_quiet_machine", quiet}};
+      std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step\n";
+    }
+    row["machdyn_over_crater_ns_per_particle_step"] =
+        row["machdyn"]["ns_per_particle_step"].get<double>() / row["crater"]["ns_per_particle_step"].get<double>();
+    std::printf("%d worker(s): MACHDYN %.0f ns/particle-step (%ld steps, %.1f s), Crater %.0f ns/particle-step (%ld steps, %.1f s): ratio %.2f\n",
+                workers, row["machdyn"]["ns_per_particle_step"].get<double>(), row["machdyn"]["steps"].get<long>(),
+                row["machdyn"]["loop_time_s"].get<double>(), row["crater"]["ns_per_particle_step"].get<double>(),
+                row["crater"]["steps"].get<long>(), row["crater"]["wall_time_s"].get<double>(),
+                row["machdyn_over_crater_ns_per_particle_step"].get<double>());
+    rows.push_back(row);
+  }
+  fs::remove_all(scratch);
+  const json report{{"schema", "crater-bench-machdyn/1"}, {"crater_revision", crater::kRevision}, {"date_utc", nowUtc()},
+                    {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
+                    {"lammps", lmp}, {"deck", deck}, {"scene", scene},
+                    {"protocol", "back to back, each after the machine was idle; LAMMPS: Loop time / (steps x atoms); Crater: "
+                                 "stepping wall time / (steps x particles); the codes' time-step rules differ, so compare ns "
+                                 "per particle-step"},
+                    {"rows", rows}};
+  fs::create_directories(fs::path(out).parent_path());
+  crater::writeFileAtomic(out, report.dump(2) + "\n");
+  std::cerr << "wrote " << out << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -129,7 +225,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--patience", patience_s, "give up waiting for a quiet machine after this many seconds")->capture_default_str();
   app.add_option("--out", out, "where the JSON goes")->capture_default_str();
+  std::string lmp, deck = std::string(CRATER_SOURCE_DIR) + "/bench/machdyn/in.impact_ulsph";
+  std::string machdyn_out = std::string(CRATER_SOURCE_DIR) + "/results/bench/machdyn.json";
+  app.add_option("--versus-machdyn", lmp,
+                 "instead of the sweep: run LAMMPS MACHDYN (this lmp binary, built by bench/machdyn/build_lammps.sh) and "
+                 "Crater back to back on the paper scene, 1 and 2 workers, and print the ratio of ns per particle-step");
+  app.add_option("--deck", deck, "MACHDYN input deck")->capture_default_str();
+  app.add_option("--machdyn-out", machdyn_out, "where the side-by-side JSON goes")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (!lmp.empty()) return versusMachdyn(lmp, crater, scene, deck, quiet_s, patience_s, machdyn_out);
 
   struct Case {
     double spacing_mm, end_us;
@@ -218,12 +322,7 @@ int main(int argc, char** argv) {
   const json report{{"schema", "crater-bench/1"},
                     {"crater_version", crater::kVersion},
                     {"crater_revision", crater::kRevision},
-                    {"date_utc", [] {
-                       const std::time_t now = std::time(nullptr);
-                       char text[32];
-                       std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-                       return std::string(text);
-                     }()},
+                    {"date_utc", nowUtc()},
                     {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
                     {"scene", scene},
                     {"protocol", "each case one `crater simulate` process; window cases simulate the first window_us of the "

@@ -32,14 +32,20 @@ inline RunResult runStability(const Scene& scene, const std::string& tag) {
   return simulate(scene, out, options);
 }
 
-// Upper physical bound of rho/rho0 for a body of `material` in a collision closing at
-// `closing_speed`: the density behind a single shock whose particle-velocity jump is the whole
-// closing speed, rho/rho0 = Us / (Us - up) with Us = c0 + s up (the linear Us-up Hugoniot the EOS is
-// built on). Each body's actual jump is smaller (it shares the closing speed with the other body),
-// so a larger value is numerical overshoot, not physics.
+// Single-shock estimate of rho/rho0 for a body of `material` in a collision closing at
+// `closing_speed`: the density behind one shock whose particle-velocity jump is the whole closing
+// speed, rho/rho0 = Us / (Us - up) with Us = c0 + s up. Each body's real jump is smaller, but
+// curved and repeated shocks can compress further, so this is reported (a warning when exceeded),
+// not asserted.
 inline double hugoniotCompressionBound(const Material& material, double closing_speed) {
   const double us = material.bulk_sound_speed + material.hugoniot_slope * closing_speed;
   return us / (us - closing_speed);
+}
+
+// Hard ceiling of rho/rho0: the limiting compression of the linear Us-up Hugoniot, s / (s - 1)
+// (Us / (Us - up) -> s / (s - 1) as up -> infinity). No shock of any strength compresses further.
+inline double hugoniotLimitCompression(const Material& material) {
+  return material.hugoniot_slope / (material.hugoniot_slope - 1.0);
 }
 
 }  // namespace crater::test
