@@ -7,7 +7,9 @@
 
 #include "crater/errors.hpp"
 #include "crater/study/campaign.hpp"
+#include "crater/study/design.hpp"
 #include "crater/study/dispatch.hpp"
+#include "crater/study/plan.hpp"
 #include "crater/study/report.hpp"
 #include "study/cli/commands.hpp"
 
@@ -16,6 +18,16 @@ namespace crater::cli {
 namespace {
 
 int underMpi(const study::CampaignOptions& options) {
+  // A bad design is reported before MPI starts (starting it costs about half a second); the
+  // campaign reads and checks the design again under MPI, on rank 0, before touching any folder.
+  if (!options.resume) {
+    try {
+      (void)study::expandDesign(study::loadDesign(options.design_file));
+    } catch (const InputError& error) {
+      std::cerr << "crater: error: " << error.what() << "\n";
+      return kExitInputError;
+    }
+  }
   int provided = 0;
   // FUNNELED: only the main thread calls MPI (OpenMP threads inside a run never do).
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
