@@ -11,7 +11,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(CRATER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # On by default: Crater is built from source where it runs; -DCRATER_NATIVE=OFF gives a portable binary.
-# Results do not change (no fast-math, no FP contraction in ISO C++ mode), only the speed (~15 %).
+# With it GCC fuses a*b+c into FMA instructions where the CPU has them, so a native and a portable
+# build agree only to rounding (e.g. energy error 1.03127277489800e-4 against ...8969e-4 on a coarse
+# scene); either build is bit-identical across thread counts and ranks. Native is 1.5x faster here.
 option(CRATER_NATIVE "Tune for the build machine (-march=native)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

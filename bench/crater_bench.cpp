@@ -278,14 +278,14 @@ int main(int argc, char** argv) {
       continue;
     }
     const json record = json::parse(record_file);
-    const double particles = record["particles"].get<double>();
+    const double particles = record["particles"]["total"].get<double>();
     const double steps = record["steps"].get<double>();
     double stage_total = 0;
     for (const auto& [stage, seconds] : record["stage_times_s"].items()) stage_total += seconds.get<double>();
     json shares = json::object();
     for (const auto& [stage, seconds] : record["stage_times_s"].items())
       shares[stage] = stage_total > 0 ? seconds.get<double>() / stage_total : 0.0;
-    entry.update({{"status", record["status"]}, {"particles", record["particles"]}, {"steps", record["steps"]},
+    entry.update({{"status", record["status"]}, {"particles", record["particles"]["total"]}, {"steps", record["steps"]},
                   {"wall_time_s", record["wall_time_s"]}, {"ns_per_particle_step", record["ns_per_particle_step"]},
                   {"pairs_per_particle", record["pairs_per_particle"]}, {"neighbour_builds", record["neighbour_builds"]},
                   {"bytes_per_particle_store", record["bytes_per_particle"]},
