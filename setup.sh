@@ -34,7 +34,10 @@ case "$what" in
     # The unit, oracle and bad-input tests once more under AddressSanitizer + UBSan (Debug build).
     cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCRATER_SANITIZE=ON -DCRATER_NATIVE=OFF
     cmake --build build-sanitize -j"$(nproc)" --target crater test_unit test_oracle test_badinput
-    ctest --test-dir build-sanitize -L "unit|oracle|badinput" --output-on-failure ;;
+    # Leak checking is off: Open MPI's components (dlopen'ed, unloaded at MPI_Finalize) leave
+    # allocations LeakSanitizer reports against "<unknown module>", which no suppression can name.
+    # Address and undefined-behaviour errors still abort the tests.
+    ASAN_OPTIONS=detect_leaks=0 ctest --test-dir build-sanitize -L "unit|oracle|badinput" --output-on-failure ;;
   *)
     echo "usage: bash setup.sh [build|quick|test]" >&2
     exit 2 ;;
