@@ -27,6 +27,19 @@ inline void writeJson(const std::filesystem::path& path, const nlohmann::json& v
   std::ofstream(path) << value.dump(2) << "\n";
 }
 
+// DIR/design.json holding `design`; returns its path.
+inline std::filesystem::path writeDesign(const std::filesystem::path& dir, const nlohmann::json& design) {
+  const std::filesystem::path file = dir / "design.json";
+  writeJson(file, design);
+  return file;
+}
+
+// A report without what legitimately differs between sessions (dates, wall times, hosts).
+inline nlohmann::json comparable(nlohmann::json report) {
+  report.erase("provenance");
+  return report;
+}
+
 inline nlohmann::json readJson(const std::filesystem::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);

@@ -18,12 +18,6 @@ namespace {
 // Elasticity of c P^a estimated by the +-5 % central formula: SI P0 / Q0 = (1.05^a - 0.95^a) / 0.1.
 double oatElasticity(double exponent) { return (std::pow(1.05, exponent) - std::pow(0.95, exponent)) / 0.1; }
 
-fs::path writeDesign(const fs::path& dir, const json& design) {
-  const fs::path file = dir / "design.json";
-  writeJson(file, design);
-  return file;
-}
-
 const json& entry(const json& report, std::size_t point, const std::string& metric, const std::string& parameter) {
   return report.at("base_points").at(point).at("outputs").at(metric).at("parameters").at(parameter);
 }

@@ -20,17 +20,6 @@ namespace {
 
 constexpr int kExitOutputError = 4;
 
-fs::path writeDesign(const fs::path& dir, const json& design) {
-  const fs::path file = dir / "design.json";
-  writeJson(file, design);
-  return file;
-}
-
-json comparable(json report) {
-  report.erase("provenance");
-  return report;
-}
-
 int runWith(const std::string& variable, const std::string& value, const std::string& args, const fs::path& log) {
   return runCrater(args, log, "env " + variable + "=" + quoted(value));
 }

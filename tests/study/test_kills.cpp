@@ -14,18 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path writeDesign(const fs::path& dir, const json& design) {
-  const fs::path file = dir / "design.json";
-  writeJson(file, design);
-  return file;
-}
-
-// The report without what legitimately differs between sessions (dates, wall times, hosts).
-json comparable(json report) {
-  report.erase("provenance");
-  return report;
-}
-
 // `crater study run` in the background with one environment variable set (empty name: none).
 pid_t spawnWith(const std::string& variable, const std::string& value, const std::vector<std::string>& args, const fs::path& log) {
   if (!variable.empty()) setenv(variable.c_str(), value.c_str(), 1);

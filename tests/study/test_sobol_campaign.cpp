@@ -32,11 +32,6 @@ json sobolDesign(std::size_t samples, const json& model_switches = json::object(
           {"outputs", {{{"metric", "q"}, {"label", "Q"}}, "linear"}}};
 }
 
-fs::path writeDesign(const fs::path& dir, const json& design) {
-  writeJson(dir / "design.json", design);
-  return dir / "design.json";
-}
-
 const json& indices(const json& report, const std::string& metric, const std::string& parameter) {
   return report.at("base_points").at(0).at("outputs").at(metric).at("parameters").at(parameter);
 }
