@@ -31,13 +31,13 @@ using nlohmann::json;
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr long kDefaultIterations = 300;  // the sanitizer build is ~10x slower; setup.sh runs it too
+// A fixed count, never a time budget: how much is checked must not depend on the machine's speed.
+constexpr long kDefaultIterations = 150;  // the sanitizer build is ~10x slower (about 25 s on CI)
 constexpr double kHangSeconds = 30;
 #else
-constexpr long kDefaultIterations = 2000;
+constexpr long kDefaultIterations = 2000;  // about 18 s
 constexpr double kHangSeconds = 5;
 #endif
-constexpr double kBudgetSeconds = 25;  // never more than this, whatever the iteration count
 
 long envLong(const char* name, long fallback) {
   const char* text = std::getenv(name);
@@ -259,10 +259,6 @@ TEST_CASE("fuzzed scenes, materials and campaign designs give InputError or succ
   double slowest = 0;
   bool any_failure = false;
   for (long n = 0; n < iterations; ++n) {
-    if (elapsed() > kBudgetSeconds) {
-      WARN("time budget of " << kBudgetSeconds << " s reached after " << done << " of " << iterations << " iterations");
-      break;
-    }
     const long i = only >= 0 ? only : n;
     Mutator mutator(seed + static_cast<std::uint64_t>(i));
     const Seed& chosen = seeds[mutator.below(seeds.size())];
@@ -334,7 +330,7 @@ TEST_CASE("fuzzed scenes, materials and campaign designs give InputError or succ
   }
   INFO("fuzz: " << done << " iterations in " << elapsed() << " s, " << rejected << " rejected, " << accepted
                 << " accepted, slowest " << slowest << " s");
-  CHECK(done >= std::min<long>(iterations, 200));
+  CHECK(done == iterations);
   CHECK(rejected > done / 4);  // the mutator does damage (a mutator that breaks nothing tests nothing)
   WARN("fuzz: " << done << " iterations in " << elapsed() << " s, " << rejected << " rejected, " << accepted
                 << " accepted, slowest iteration " << slowest << " s");
