@@ -29,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 nlohmann::json conservedJson(const Conserved& c, double time, long step) {
   return {{"time_s", time}, {"step", step}, {"mass_kg_per_m", c.mass},
           {"momentum_kg_m_s_per_m", {c.momentum.x(), c.momentum.y()}}, {"kinetic_j_per_m", c.kinetic},
-          {"internal_j_per_m", c.internal}, {"total_j_per_m", c.total()}};
+          {"internal_j_per_m", c.internal}, {"potential_j_per_m", c.potential}, {"total_j_per_m", c.total()}};
 }
 
 nlohmann::json optionalMm(const std::optional<double>& metres) {

@@ -12,6 +12,8 @@
 
 namespace crater {
 
+class VerletList;
+
 struct PairSettings {
   bool velocity_gradient = false;  // strength needs grad v
   bool viscosity = false;          // Monaghan artificial viscosity
@@ -35,6 +37,11 @@ class Effect {
   // Before the pair loop: per-particle state from state (EOS, cut-off, artificial stress tensor).
   virtual void computeState(ParticleStore& /*store*/) {}
   virtual void configurePairs(PairSettings& /*settings*/) const {}
+  // After the fused pair loop: a pair force of the effect's own over the same neighbour list,
+  // added to the acceleration (contact).
+  virtual void addPairForces(ParticleStore& /*store*/, const VerletList& /*neighbours*/) {}
+  // Potential energy the effect's forces store (J/m), counted in the conserved total energy.
+  virtual double potentialEnergy(const ParticleStore& /*store*/) const { return 0; }
   // After the pair loop: per-particle rates of the effect's own state (stress rate).
   virtual void computeRates(ParticleStore& /*store*/) {}
   // Time integration of the effect's own state: first half kick + prediction, then correction.

@@ -18,6 +18,7 @@ constexpr std::array kCatalogue{
     Entry{"mie_gruneisen", makeMieGruneisen},       Entry{"tension_cutoff", makeTensionCutoff},
     Entry{"strength", makeStrength},                Entry{"artificial_stress", makeArtificialStress},
     Entry{"artificial_viscosity", makeArtificialViscosity}, Entry{"xsph", makeXsph},
+    Entry{"contact", makeContact},
 };
 
 // A scene for validation only: effects read nothing but their parameters from it at construction.

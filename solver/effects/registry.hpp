@@ -11,7 +11,7 @@
 
 namespace crater::effects {
 
-// Canonical pipeline order: EOS, tension cut-off, strength, artificial stress, viscosity, XSPH.
+// Canonical pipeline order: EOS, tension cut-off, strength, artificial stress, viscosity, XSPH, contact.
 std::vector<std::string> knownEffects();
 
 // Throws InputError naming file and path for a bad parameter.
@@ -28,5 +28,6 @@ std::unique_ptr<Effect> makeStrength(const Scene& scene, const nlohmann::json& p
 std::unique_ptr<Effect> makeArtificialStress(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
 std::unique_ptr<Effect> makeArtificialViscosity(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
 std::unique_ptr<Effect> makeXsph(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
+std::unique_ptr<Effect> makeContact(const Scene& scene, const nlohmann::json& parameters, const std::string& path);
 
 }  // namespace crater::effects

@@ -117,6 +117,7 @@ void Simulation::evaluateRates() {
                   store_.data<VectorField>(fields::xsph_velocity)};
     pair_evaluations_ += computePairRates(view, kernel_, pair_settings_, 0, store_.size());
   });
+  forEachEffectTimed([&](Effect& effect) { effect.addPairForces(store_, neighbours_); });
   forEachEffectTimed([&](Effect& effect) { effect.computeRates(store_); });
 }
 
@@ -174,6 +175,7 @@ Conserved Simulation::conserved() const {
   c.momentum = {sums[1], sums[2]};
   c.kinetic = sums[3];
   c.internal = sums[4];
+  for (const auto& effect : effects_) c.potential += effect->potentialEnergy(store_);
   return c;
 }
 

@@ -19,7 +19,8 @@ struct Conserved {
   double mass = 0;
   Vec2 momentum = Vec2::Zero();
   double kinetic = 0, internal = 0;
-  double total() const { return kinetic + internal; }
+  double potential = 0;  // stored by effects' forces (contact springs)
+  double total() const { return kinetic + internal + potential; }
 };
 
 class Simulation {

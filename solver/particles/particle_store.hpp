@@ -33,7 +33,7 @@ struct FieldSpec {
   FieldType type;
   std::string unit;
   bool output = false;
-  std::string components;  // for multi-component output, e.g. "xx,yy,xy,zz"
+  std::string components = {};  // for multi-component output, e.g. "xx,yy,xy,zz"
 };
 
 class ParticleStore {

@@ -88,3 +88,10 @@ TEST_CASE("stability: long run to 30 us", "[stability]") { runCase({"long-run-30
 TEST_CASE("stability: oblique impact 30 degrees off the normal", "[stability]") {
   runCase({"oblique-30deg", kCoarse, false});
 }
+// The same cases with the penalty contact between bodies (effect `contact`), held to the same bounds.
+TEST_CASE("stability: aluminium on aluminium at 3100 m/s, with contact", "[stability]") {
+  runCase({"al-al-3100-contact", kCoarse});
+}
+TEST_CASE("stability: h/d = 2.0, with contact", "[stability]") { runCase({"h-over-d-2.0-contact", kCoarse}); }
+TEST_CASE("stability: 10 mm plate, with contact", "[stability]") { runCase({"thick-plate-10mm-contact", kCoarse}); }
+TEST_CASE("stability: long run to 30 us, with contact", "[stability]") { runCase({"long-run-30us-contact", kCoarse}); }
