@@ -4,36 +4,36 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 
 #include "solver/neighbours/cell_list.hpp"
 
 namespace crater {
+
+namespace {
+
+constexpr std::size_t kAlign = 16;  // region sizes in int32 entries: 64 bytes, no shared cache line
+
+std::size_t roundUp(std::size_t entries) { return (entries + kAlign - 1) / kAlign * kAlign; }
+
+}  // namespace
 
 void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
   const std::size_t n = positions.size();
   const double radius = cutoff_ + skin_;
   const double radius2 = radius * radius;
   const CellGrid grid = buildCellGrid(positions.data(), n, radius);
-  offsets_.assign(n + 1, 0);
-  // One pass: each thread fills its own buffer for a contiguous block of particles; the blocks
-  // are then concatenated in order, so the CSR layout never depends on the thread count.
-  std::vector<std::size_t> block_begin;
-#pragma omp parallel
-  {
-    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp single
-    {
-      buffers_.resize(threads);
-      used_.assign(threads, 0);
-      block_begin.resize(threads + 1);
-      for (std::size_t t = 0; t <= threads; ++t) block_begin[t] = n * t / threads;
-    }
-    // A thread-local vector (swapped in and out): push_back on vectors that sit side by side in
-    // buffers_ would share one cache line between the threads. Its size is the capacity; `used`
-    // counts the entries, so slots can be written before they are known to be kept.
-    std::vector<std::int32_t> buffer;
-    buffer.swap(buffers_[thread]);
+  begin_.resize(n);
+  end_.resize(n);
+  std::vector<std::size_t> block_begin, region_begin, needed;
+  bool overflow = true, too_large = false;
+  // Each thread writes into its own region; past its end it only counts (into a scratch run), and
+  // the build is repeated with regions that fit.
+  const auto fillBlock = [&](std::size_t thread) {
+    std::int32_t* region = storage_.data() + region_begin[thread];
+    const std::size_t capacity = region_capacity_[thread];
+    std::vector<std::int32_t> scratch;
     std::size_t used = 0;
     for (std::size_t i = block_begin[thread]; i < block_begin[thread + 1]; ++i) {
       const std::size_t before = used;
@@ -47,9 +47,14 @@ void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
         const std::int32_t first = grid.cell_start[static_cast<std::size_t>(ix * grid.ny + std::max(cy - 1, 0))];
         const std::int32_t last = grid.cell_start[static_cast<std::size_t>(ix * grid.ny + std::min(cy + 1, grid.ny - 1) + 1)];
         if (last <= first) continue;
-        if (used + static_cast<std::size_t>(last - first) > buffer.size())
-          buffer.resize(std::max<std::size_t>(2 * buffer.size(), used + static_cast<std::size_t>(last - first) + 1024));
-        std::int32_t* out = buffer.data() + used;
+        const auto run = static_cast<std::size_t>(last - first);
+        std::int32_t* out;
+        if (used + run <= capacity) {
+          out = region + used;
+        } else {
+          if (scratch.size() < run) scratch.resize(run);
+          out = scratch.data();
+        }
         std::size_t kept = 0;
         for (std::int32_t k = first; k < last; ++k) {
           const double dx = xi - grid.sorted_x[static_cast<std::size_t>(k)];
@@ -60,16 +65,45 @@ void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
         }
         used += kept;
       }
-      offsets_[i + 1] = static_cast<std::int32_t>(used - before);
+      begin_[i] = static_cast<std::int32_t>(region_begin[thread] + before);
+      end_[i] = static_cast<std::int32_t>(region_begin[thread] + used);
     }
-    used_[thread] = used;
-    buffers_[thread].swap(buffer);
+    needed[thread] = used;
+  };
+  while (overflow) {
+#pragma omp parallel
+    {
+      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+      {
+        block_begin.resize(threads + 1);
+        for (std::size_t t = 0; t <= threads; ++t) block_begin[t] = n * t / threads;
+        // A first build (or one with another thread count) only counts, then fills regions of the
+        // counted size plus room to grow.
+        if (region_capacity_.size() != threads) region_capacity_.assign(threads, 0);
+        region_begin.assign(threads + 1, 0);
+        for (std::size_t t = 0; t < threads; ++t) region_begin[t + 1] = region_begin[t] + region_capacity_[t];
+        too_large = region_begin[threads] > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
+        if (!too_large && storage_.size() < region_begin[threads]) storage_.resize(region_begin[threads]);
+        needed.assign(threads, 0);
+      }
+      if (!too_large) fillBlock(thread);
+    }
+    if (too_large) throw std::length_error("Verlet list: more than 2^31 neighbour entries");
+    overflow = false;
+    pairs_ = 0;
+    for (std::size_t t = 0; t < needed.size(); ++t) {
+      pairs_ += needed[t];
+      if (needed[t] > region_capacity_[t]) {
+        region_capacity_[t] = roundUp(needed[t] + needed[t] / 8);  // room for the list to grow 12 %
+        overflow = true;
+      }
+    }
   }
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  neighbours_.resize(static_cast<std::size_t>(offsets_[n]));
-  for (std::size_t t = 0; t + 1 < block_begin.size(); ++t)
-    std::copy_n(buffers_[t].begin(), used_[t], neighbours_.begin() + offsets_[block_begin[t]]);
-  reference_ = positions;
+  reference_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) reference_[i] = positions[i];
   ++builds_;
 }
 
