@@ -211,6 +211,7 @@ int main(int argc, char** argv) {
   double window_us = 1.0;
   bool full = true;
   double quiet_s = 3, patience_s = 600;
+  int repeat = 3;
   std::string out = std::string(CRATER_SOURCE_DIR) + "/results/bench/bench.json";
   app.add_option("--scene", scene, "scene file (default: the paper scene)");
   app.add_option("--crater", crater, "crater executable to measure");
@@ -224,6 +225,9 @@ int main(int argc, char** argv) {
   app.add_option("--quiet-seconds", quiet_s, "before each case wait until the machine was idle this long (0: don't wait)")
       ->capture_default_str();
   app.add_option("--patience", patience_s, "give up waiting for a quiet machine after this many seconds")->capture_default_str();
+  app.add_option("--repeat", repeat,
+                 "runs per case; the fastest is reported (the least disturbed by this VM's neighbours), all are listed")
+      ->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--out", out, "where the JSON goes")->capture_default_str();
   std::string lmp, deck = std::string(CRATER_SOURCE_DIR) + "/bench/machdyn/in.impact_ulsph";
   std::string machdyn_out = std::string(CRATER_SOURCE_DIR) + "/results/bench/machdyn.json";
@@ -250,10 +254,11 @@ int main(int argc, char** argv) {
 
   const fs::path scratch = fs::temp_directory_path() / ("crater-bench-" + std::to_string(getpid()));
   json results = json::array();
-  for (std::size_t c = 0; c < cases.size(); ++c) {
+  // One `crater simulate` process for case c; the entry is its record (status "failed" if it failed).
+  const auto runOnce = [&](std::size_t c, int rep) -> json {
     const Case& bench_case = cases[c];
     const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
-    const fs::path dir = scratch / ("case" + std::to_string(c));
+    const fs::path dir = scratch / ("case" + std::to_string(c) + "-" + std::to_string(rep));
     fs::create_directories(dir);
     const std::string end = formatNumber(bench_case.end_us);
     const std::vector<std::string> command{crater, "simulate", scene,
@@ -262,7 +267,8 @@ int main(int argc, char** argv) {
                                            "--set", "/output/snapshots/value=[0," + end + "]",
                                            "--threads", std::to_string(bench_case.threads),
                                            "--out", (dir / "run").string()};
-    std::cerr << "[" << c + 1 << "/" << cases.size() << "] d = " << bench_case.spacing_mm << " mm, "
+    std::cerr << "[" << c + 1 << "/" << cases.size() << (repeat > 1 ? ", run " + std::to_string(rep + 1) + "/" + std::to_string(repeat) : std::string())
+              << "] d = " << bench_case.spacing_mm << " mm, "
               << bench_case.end_us << " us, " << bench_case.threads << " thread(s)" << (quiet ? "" : " (machine busy)") << " ... "
               << std::flush;
     const Child child = runChild(command, dir / "stderr.txt");
@@ -274,8 +280,7 @@ int main(int argc, char** argv) {
     if (child.status != 0 || !record_file) {
       entry["status"] = "failed";
       std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
-      results.push_back(entry);
-      continue;
+      return entry;
     }
     const json record = json::parse(record_file);
     const double particles = record["particles"]["total"].get<double>();
@@ -295,7 +300,25 @@ int main(int argc, char** argv) {
     (void)steps;
     std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step, " << record["wall_time_s"].get<double>()
               << " s\n";
-    results.push_back(entry);
+    return entry;
+  };
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    json best;
+    json samples = json::array();
+    for (int rep = 0; rep < repeat; ++rep) {
+      json entry = runOnce(c, rep);
+      if (entry["status"] == "failed") {
+        best = entry;
+        break;
+      }
+      samples.push_back(entry["ns_per_particle_step"]);
+      if (best.is_null() || entry["wall_time_s"].get<double>() < best["wall_time_s"].get<double>()) best = std::move(entry);
+    }
+    if (best["status"] != "failed") {
+      best["runs"] = samples.size();
+      best["ns_per_particle_step_all_runs"] = samples;
+    }
+    results.push_back(best);
   }
   fs::remove_all(scratch);
 
@@ -325,9 +348,11 @@ int main(int argc, char** argv) {
                     {"date_utc", nowUtc()},
                     {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
                     {"scene", scene},
-                    {"protocol", "each case one `crater simulate` process; window cases simulate the first window_us of the "
+                    {"protocol", "each case `repeat` `crater simulate` processes, the fastest reported (all in "
+                                 "ns_per_particle_step_all_runs); window cases simulate the first window_us of the "
                                  "impact at every size, paper cases the whole 8 us at d = 0.1 mm; ns_per_particle_step = "
                                  "stepping wall time / (particles x steps)"},
+                    {"repeat", repeat},
                     {"window_us", window_us},
                     {"cases", results},
                     {"summary", summary}};
