@@ -41,18 +41,19 @@ if(CRATER_SANITIZE)
 endif()
 
 # The solver revision names run records (study hashes), so a changed solver never reuses old runs.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE CRATER_REVISION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CRATER_REVISION)
-  set(CRATER_REVISION "unknown")
-endif()
-configure_file(include/crater/version.hpp.in ${PROJECT_BINARY_DIR}/generated/crater/version.hpp @ONLY)
+# It is refreshed at every build (target crater_revision), not only when cmake configures.
+set(CRATER_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/crater/version.hpp)
+set(CRATER_VERSION_ARGS -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CRATER_VERSION_HEADER}
+    -DPROJECT_VERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/include/crater/version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${CRATER_VERSION_ARGS})
+add_custom_target(crater_revision ALL COMMAND ${CMAKE_COMMAND} ${CRATER_VERSION_ARGS}
+                  BYPRODUCTS ${CRATER_VERSION_HEADER} COMMENT "crater revision" VERBATIM)
 
 # One library holds the solver and the study engine; the tests link it, the CLI is a thin layer.
 file(GLOB_RECURSE CRATER_SOURCES CONFIGURE_DEPENDS solver/*.cpp study/*.cpp)
 list(FILTER CRATER_SOURCES EXCLUDE REGEX ".*/study/cli/main\\.cpp$")
 add_library(crater_lib STATIC ${CRATER_SOURCES})
+add_dependencies(crater_lib crater_revision)
 target_include_directories(crater_lib PUBLIC include ${PROJECT_BINARY_DIR}/generated ${PROJECT_SOURCE_DIR})
 target_include_directories(crater_lib SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(crater_lib PUBLIC Eigen3::Eigen GSL::gsl nlohmann_json::nlohmann_json

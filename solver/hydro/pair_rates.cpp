@@ -40,13 +40,15 @@ struct Constants {
 //   energy       1/2 m_b v_ab . (T_ab . grad_a W_ab)  (subtracted: conserves sum m (v^2/2 + e))
 //   grad v       (m_b / rho_b) v_ab (x) grad_a W_ab   (subtracted: (grad v)_a = sum V_b v_ba (x) grad W)
 //   XSPH         m_b W_ab v_ab / rho_bar              (subtracted, times epsilon)
-template <bool kGradient, bool kViscosity, bool kArtificialStress, bool kXsph>
+// kStress: 0 without artificial stress; n > 0 for a compile-time exponent n; -1 for any n (1..12).
+template <bool kGradient, bool kViscosity, int kStress, bool kXsph>
 inline void pairTerms(const PairView& view, const CubicSpline& kernel, const PairSettings& settings, const Centre& a,
                       const Constants& k, int count, Chunk& c) {
   // Flat views of the per-particle vectors: a gather needs an element stride of 1, 2, 4 or 8
   // doubles' worth of index scale, so b is scaled by hand (2 for Vec2, 3 for Vec3).
   const double* velocity = view.velocity->data();
   const double* stress = view.stress_over_density2->data();
+  constexpr bool kArtificialStress = kStress != 0;
   const double* artificial = kArtificialStress ? view.artificial_stress->data() : nullptr;
 #pragma omp simd
   for (int m = 0; m < count; ++m) {
@@ -74,13 +76,19 @@ inline void pairTerms(const PairView& view, const CubicSpline& kernel, const Pai
     }
     const double w = w_ab.value;
     if constexpr (kArtificialStress) {
-      // f^n by repeated multiplication with a fixed trip count, branch-free: each factor is
-      // ratio (p < n) or exactly 1 (use_ratio[p] = 1 or 0), so the product equals ratio^n as
-      // computed one multiplication at a time.
+      // f^n one multiplication at a time. With n known at compile time (the common n = 4): n - 1
+      // multiplications. Otherwise a fixed trip count, branch-free: each factor is ratio (p < n)
+      // or exactly 1 (use_ratio[p] = 1 or 0), so both paths give the same product, bit for bit.
       const double ratio = w * k.inverse_w_d;
       double fn = ratio;
+      if constexpr (kStress > 0) {
 #pragma GCC unroll 16
-      for (int p = 1; p < kMaxStressPower; ++p) fn *= k.use_ratio[static_cast<std::size_t>(p)] * ratio + (1.0 - k.use_ratio[static_cast<std::size_t>(p)]);
+        for (int p = 1; p < kStress; ++p) fn *= ratio;
+      } else {
+#pragma GCC unroll 16
+        for (int p = 1; p < kMaxStressPower; ++p)
+          fn *= k.use_ratio[static_cast<std::size_t>(p)] * ratio + (1.0 - k.use_ratio[static_cast<std::size_t>(p)]);
+      }
       txx += fn * (a.artificial_stress[0] + artificial[3 * b]);
       tyy += fn * (a.artificial_stress[1] + artificial[3 * b + 1]);
       txy += fn * (a.artificial_stress[2] + artificial[3 * b + 2]);
@@ -107,9 +115,10 @@ inline void pairTerms(const PairView& view, const CubicSpline& kernel, const Pai
 
 // One instantiation per combination of pair terms: the flags are compile-time, so a term that is
 // off costs nothing in the loop.
-template <bool kGradient, bool kViscosity, bool kArtificialStress, bool kXsph>
+template <bool kGradient, bool kViscosity, int kStress, bool kXsph>
 long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSettings& settings, std::size_t begin,
               std::size_t end) {
+  constexpr bool kArtificialStress = kStress != 0;
   const double h = kernel.h;
   const double support2 = kernel.support() * kernel.support();
   Constants constants{h, 1.0 / h, 1e-12 * h * h, settings.eta2 * h * h,
@@ -142,7 +151,7 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
         count += r2 < support2 ? 1 : 0;
       }
       pairs += count;
-      pairTerms<kGradient, kViscosity, kArtificialStress, kXsph>(view, kernel, settings, centre, constants, count, c);
+      pairTerms<kGradient, kViscosity, kStress, kXsph>(view, kernel, settings, centre, constants, count, c);
       // Sums in neighbour order: the result does not depend on the vector width or thread count.
       for (int m = 0; m < count; ++m) {
         drho += c.drho[m];
@@ -172,9 +181,12 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
 
 using Loop = long (*)(const PairView&, const CubicSpline&, const PairSettings&, std::size_t, std::size_t);
 
+// Mask bits: 1 velocity gradient, 2 viscosity, 4 artificial stress, 8 XSPH, 16 artificial stress
+// with n = 4 (compiled with the exponent fixed).
 template <int kMask>
 constexpr Loop loopFor() {
-  return &pairLoop<(kMask & 1) != 0, (kMask & 2) != 0, (kMask & 4) != 0, (kMask & 8) != 0>;
+  constexpr int kStress = (kMask & 4) == 0 ? 0 : ((kMask & 16) != 0 ? 4 : -1);
+  return &pairLoop<(kMask & 1) != 0, (kMask & 2) != 0, kStress, (kMask & 8) != 0>;
 }
 
 template <int... kMasks>
@@ -186,9 +198,10 @@ constexpr auto makeTable(std::integer_sequence<int, kMasks...>) {
 
 long computePairRates(const PairView& view, const CubicSpline& kernel, const PairSettings& settings,
                       std::size_t begin, std::size_t end) {
-  static constexpr auto kTable = makeTable(std::make_integer_sequence<int, 16>{});
+  static constexpr auto kTable = makeTable(std::make_integer_sequence<int, 32>{});
   const int mask = (settings.velocity_gradient ? 1 : 0) | (settings.viscosity ? 2 : 0) |
-                   (settings.artificial_stress ? 4 : 0) | (settings.xsph ? 8 : 0);
+                   (settings.artificial_stress ? 4 : 0) | (settings.xsph ? 8 : 0) |
+                   (settings.artificial_stress && settings.artificial_stress_n == 4 ? 16 : 0);
   return kTable[static_cast<std::size_t>(mask)](view, kernel, settings, begin, end);
 }
 

@@ -1,11 +1,13 @@
 #!/bin/bash
 # Runs every stability case (designs/stability/*.json) at full resolution, prints the README table,
 # and draws the rings pictures into results/stability/.
-#   bash tests/stability/run_full.sh [OUT_DIR]     (default runs/stability; CRATER=path/to/crater, THREADS=2)
+#   bash tests/stability/run_full.sh [OUT_DIR]     (default runs/stability; CRATER=path/to/crater, THREADS=2;
+#                                                  TABLE=path/to/stability_table, default beside CRATER's build)
 # The fail-* cases must stop with exit code 3; any other exit code of any case fails this script.
 set -u
 root=$(cd "$(dirname "$0")/../.." && pwd)
 crater=${CRATER:-$root/build/crater}
+table=${TABLE:-$(dirname "$crater")/tests/stability/stability_table}
 out=${1:-$root/runs/stability}
 threads=${THREADS:-2}
 mkdir -p "$out"
@@ -22,7 +24,7 @@ for scene in "$root"/designs/stability/*.json; do
   if [[ $code -ne $expected ]]; then status=1; fi
   runs+=("$out/$name")
 done
-/usr/bin/python3 "$root/tests/stability/print_table.py" "${runs[@]}" || status=1
+"$table" "${runs[@]}" || status=1
 mkdir -p "$root/results/stability"
 for rings in rings-artificial-stress rings-no-artificial-stress; do
   /usr/bin/python3 "$root/plot/plot_snapshots.py" "$out/$rings" --sheet --field vx --time 0 150 250 400 \
