@@ -174,7 +174,7 @@ void SnapshotWriter::finish() {
        << "  <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   xdmf.precision(17);
   for (std::size_t s = 0; s < times_.size(); ++s) {
-    char group[16];
+    char group[24];  // any size_t fits: 20 digits
     std::snprintf(group, sizeof group, "%04zu", s);
     const std::size_t n = sizes_[s];
     xdmf << "   <Grid Name=\"" << group << "\" GridType=\"Uniform\">\n"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Design validation, expansion counts and de-duplication.
 #include <catch2/catch.hpp>
+#include <map>
 
 #include "crater/errors.hpp"
 #include "crater/study/design.hpp"
@@ -29,24 +30,40 @@ std::string errorOf(const json& design) {
 }
 }  // namespace
 
-TEST_CASE("paper2012 expands to 12 base points and 60 distinct runs", "[study][design]") {
+TEST_CASE("paper2012 expands to 12 base points and 96 distinct runs", "[study][design]") {
   const Design design = loadDesign(fs::path(CRATER_SOURCE_DIR) / "designs/campaigns/paper2012.json");
   const Plan plan = expandDesign(design);
   CHECK(plan.base_points.size() == 12);
-  CHECK(plan.runs.size() == 60);
-  CHECK(plan.uniqueCount() == 60);
+  // 12 base points x (1 + 2 parameters x 2 sides) OAT runs, plus 3 lattice-shifted copies of each
+  // base run (the noise floor).
+  CHECK(plan.runs.size() == 60 + 12 * 3);
+  CHECK(plan.uniqueCount() == 96);
+  std::map<std::string, int> roles;
+  for (const auto& run : plan.runs) ++roles[run.role];
+  CHECK(roles == std::map<std::string, int>{{"base", 12}, {"low", 24}, {"high", 24}, {"lattice_shift", 36}});
+  // The runs of one base point by role and parameter (whatever their order in the plan).
+  const auto find = [&](std::size_t point, const std::string& role, const std::string& parameter) -> const PlannedRun& {
+    for (const auto& run : plan.runs)
+      if (run.base_point == point && run.role == role && run.parameter == parameter) return run;
+    FAIL("no " << role << " run of " << parameter << " at base point " << point);
+    return plan.runs.front();
+  };
   // First base point: aluminium at 300 m/s; its velocity runs at 285 and 315, thickness at 1.9 and 2.1.
   const PlannedRun& base = plan.runs[0];
   CHECK(base.role == "base");
   CHECK(base.factors == json({{"material", "aluminium"}, {"velocity", 300}}));
   CHECK(base.parameters["velocity"].get<double>() == Approx(300));
   CHECK(base.parameters["thickness"].get<double>() == Approx(2));
-  CHECK(plan.runs[1].parameters["velocity"].get<double>() == Approx(285));
-  CHECK(plan.runs[2].parameters["velocity"].get<double>() == Approx(315));
-  CHECK(plan.runs[3].parameters["thickness"].get<double>() == Approx(1.9));
-  CHECK(plan.runs[4].document["bodies"][1]["shape"]["max"]["value"][0].get<double>() == Approx(2.1));
+  CHECK(find(0, "low", "velocity").parameters["velocity"].get<double>() == Approx(285));
+  CHECK(find(0, "high", "velocity").parameters["velocity"].get<double>() == Approx(315));
+  CHECK(find(0, "low", "thickness").parameters["thickness"].get<double>() == Approx(1.9));
+  CHECK(find(0, "high", "thickness").document["bodies"][1]["shape"]["max"]["value"][0].get<double>() == Approx(2.1));
   // The material factor sets both bodies, and the run's materials are inlined.
-  const PlannedRun& lead = plan.runs[20];
+  std::size_t lead_point = plan.base_points.size();
+  for (std::size_t p = 0; p < plan.base_points.size(); ++p)
+    if (plan.base_points[p].factors["material"] == "lead" && lead_point == plan.base_points.size()) lead_point = p;
+  REQUIRE(lead_point < plan.base_points.size());
+  const PlannedRun& lead = find(lead_point, "base", "");
   CHECK(lead.factors["material"] == "lead");
   CHECK(lead.document["bodies"][0]["material"] == "lead");
   CHECK(lead.document["bodies"][1]["material"] == "lead");
