@@ -31,7 +31,7 @@ TEST_CASE("a shifted rectangle keeps its count, spacing and mass and stays insid
   const double d = 0.25e-3;
   const Rectangle plate({0, -25e-3}, {2e-3, 25e-3});
   const LatticeFill base = plate.fill(d);
-  for (const Eigen::Vector2d offset : {Eigen::Vector2d(0.1e-3, 0.05e-3), Eigen::Vector2d(0.2e-3, 0.124e-3), Eigen::Vector2d(-0.07e-3, 0.3e-3)}) {
+  for (const Eigen::Vector2d& offset : {Eigen::Vector2d(0.1e-3, 0.05e-3), Eigen::Vector2d(0.2e-3, 0.124e-3), Eigen::Vector2d(-0.07e-3, 0.3e-3)}) {
     CAPTURE(offset.transpose());
     const LatticeFill shifted = plate.fillShifted(d, offset);
     CHECK(shifted.positions.size() == base.positions.size());
