@@ -284,7 +284,6 @@ int main(int argc, char** argv) {
     }
     const json record = json::parse(record_file);
     const double particles = record["particles"]["total"].get<double>();
-    const double steps = record["steps"].get<double>();
     double stage_total = 0;
     for (const auto& [stage, seconds] : record["stage_times_s"].items()) stage_total += seconds.get<double>();
     json shares = json::object();
@@ -297,7 +296,6 @@ int main(int argc, char** argv) {
                   {"peak_rss_bytes_per_particle", 1024.0 * static_cast<double>(child.max_rss_kib) / particles},
                   {"stage_times_s", record["stage_times_s"]}, {"stage_shares", shares},
                   {"metrics", record["metrics"]}});
-    (void)steps;
     std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step, " << record["wall_time_s"].get<double>()
               << " s\n";
     return entry;

@@ -56,7 +56,7 @@ class ContactEffect final : public Effect {
     const ContactView view{store.vector(fields::position).data(), store.scalar(fields::mass).data(),
                            store.get<IntField>(fields::body).data(), store.get<IntField>(fields::material).data(),
                            &neighbours, store.vector(fields::acceleration).data(), energy.data()};
-    contacts += computeContactForces(view, parameters_, interface_.data(), interface_.size());
+    computeContactForces(view, parameters_, interface_.data(), interface_.size());
     particle_updates += static_cast<long>(interface_.size());
   }
   double potentialEnergy(const ParticleStore& store) const override {
@@ -69,8 +69,6 @@ class ContactEffect final : public Effect {
     if (!(max_stiffness_ > 0) || !(min_mass_ > 0)) return std::numeric_limits<double>::infinity();
     return 2.0 * std::sqrt(0.5 * min_mass_ / max_stiffness_);
   }
-
-  long contacts = 0;  // pair contacts summed over evaluations (both directions)
 
  private:
   static double bulkModulus(const Material& material) {
