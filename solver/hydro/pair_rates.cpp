@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "solver/hydro/pair_rates.hpp"
+#include "solver/neighbours/within_radius.hpp"
 
 #include <algorithm>
 #include <array>
@@ -125,6 +126,7 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
                       kArtificialStress ? 1.0 / kernel.value(settings.spacing) : 0.0, {}};
   for (int p = 0; p < kMaxStressPower; ++p) constants.use_ratio[static_cast<std::size_t>(p)] = p < settings.artificial_stress_n ? 1.0 : 0.0;
   const std::int32_t* neighbour = view.neighbours->neighbours();
+  const double* position = view.position->data();
   long pairs = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : pairs)
   for (std::size_t a = begin; a < end; ++a) {
@@ -136,20 +138,8 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
     Chunk c;
     for (std::int32_t first = view.neighbours->begin(a); first < view.neighbours->end(a); first += kChunk) {
       const std::int32_t last = std::min(first + kChunk, view.neighbours->end(a));
-      // Compaction without a branch: the skin's extra candidates fail the cut-off unpredictably,
-      // and a mispredicted branch costs more than keeping the slot and not counting it.
-      int count = 0;
-      for (std::int32_t k = first; k < last; ++k) {
-        const std::int32_t b = neighbour[k];
-        const double dx = xa.x() - view.position[b].x();
-        const double dy = xa.y() - view.position[b].y();
-        const double r2 = dx * dx + dy * dy;
-        c.b[count] = b;
-        c.dx[count] = dx;
-        c.dy[count] = dy;
-        c.r2[count] = r2;
-        count += r2 < support2 ? 1 : 0;
-      }
+      const int count = keepWithinGathered(neighbour + first, last - first, position, xa.x(), xa.y(), support2, c.b,
+                                           c.dx, c.dy, c.r2);
       pairs += count;
       pairTerms<kGradient, kViscosity, kStress, kXsph>(view, kernel, settings, centre, constants, count, c);
       // Sums in neighbour order: the result does not depend on the vector width or thread count.

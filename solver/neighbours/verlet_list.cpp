@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "solver/neighbours/cell_list.hpp"
+#include "solver/neighbours/within_radius.hpp"
 
 namespace crater {
 
@@ -42,7 +43,7 @@ void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
       const int cx = grid.cellX(xi), cy = grid.cellY(yi);
       // The 3 x 3 block as three runs of cells that are contiguous in cell order (cell = ix * ny +
       // iy), visited in the same order as CellGrid::forEachCandidate; each run is a contiguous
-      // slice of the cell-sorted coordinates, tested without a branch.
+      // slice of the cell-sorted coordinates (keepWithinContiguous).
       for (int ix = std::max(cx - 1, 0); ix <= std::min(cx + 1, grid.nx - 1); ++ix) {
         const std::int32_t first = grid.cell_start[static_cast<std::size_t>(ix * grid.ny + std::max(cy - 1, 0))];
         const std::int32_t last = grid.cell_start[static_cast<std::size_t>(ix * grid.ny + std::min(cy + 1, grid.ny - 1) + 1)];
@@ -55,15 +56,9 @@ void VerletList::build(const std::vector<Eigen::Vector2d>& positions) {
           if (scratch.size() < run) scratch.resize(run);
           out = scratch.data();
         }
-        std::size_t kept = 0;
-        for (std::int32_t k = first; k < last; ++k) {
-          const double dx = xi - grid.sorted_x[static_cast<std::size_t>(k)];
-          const double dy = yi - grid.sorted_y[static_cast<std::size_t>(k)];
-          const std::int32_t j = grid.particles[static_cast<std::size_t>(k)];
-          out[kept] = j;
-          kept += (dx * dx + dy * dy < radius2) & (j != self) ? 1 : 0;
-        }
-        used += kept;
+        const auto offset = static_cast<std::size_t>(first);
+        used += keepWithinContiguous(grid.sorted_x.data() + offset, grid.sorted_y.data() + offset,
+                                     grid.particles.data() + offset, run, xi, yi, radius2, self, out);
       }
       begin_[i] = static_cast<std::int32_t>(region_begin[thread] + before);
       end_[i] = static_cast<std::int32_t>(region_begin[thread] + used);
