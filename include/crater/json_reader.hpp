@@ -36,6 +36,10 @@ class ObjectReader {
   double quantity(const std::string& key, Dimension dimension);
   double quantity(const std::string& key, Dimension dimension, double fallback_si);
   std::vector<double> quantityList(const std::string& key, Dimension dimension, std::size_t size = 0);
+  // Exactly one of `one` (a JSON pointer string) and `many` (a non-empty array of them).
+  std::vector<std::string> pointerList(const std::string& one, const std::string& many);
+  // An integer >= minimum, or fallback when the key is absent.
+  std::size_t count(const std::string& key, std::size_t fallback, std::size_t minimum);
 
   // Checks for keys that were never read: "unknown key 'alpah' (did you mean 'alpha'?)".
   void finish() const;

@@ -144,6 +144,33 @@ std::vector<double> ObjectReader::quantityList(const std::string& key, Dimension
   return readQuantityList(child(key), dimension, file_, childPath(key), size);
 }
 
+std::vector<std::string> ObjectReader::pointerList(const std::string& one, const std::string& many) {
+  if (!has(one) && !has(many)) fail(many, "missing required field (or give " + one + ", a single JSON pointer)");
+  if (has(one) && has(many)) fail(one, "give only one of " + one + " and " + many);
+  std::vector<std::string> pointers;
+  if (has(one)) {
+    pointers.push_back(string(one));
+  } else {
+    const nlohmann::json& list = child(many);
+    if (!list.is_array() || list.empty()) fail(many, "expected a non-empty array of JSON pointers");
+    for (const nlohmann::json& p : list) {
+      if (!p.is_string()) fail(many, "every element must be a JSON pointer string");
+      pointers.push_back(p.get<std::string>());
+    }
+  }
+  for (const std::string& p : pointers)
+    if (p.empty() || p[0] != '/') fail(has(one) ? one : many, "'" + p + "' is not a JSON pointer");
+  return pointers;
+}
+
+std::size_t ObjectReader::count(const std::string& key, std::size_t fallback, std::size_t minimum) {
+  if (!has(key)) return fallback;
+  const nlohmann::json& value = child(key);
+  if (!value.is_number_integer() || value.get<long long>() < static_cast<long long>(minimum))
+    fail(key, "expected an integer >= " + std::to_string(minimum));
+  return value.get<std::size_t>();
+}
+
 void ObjectReader::finish() const {
   std::vector<std::string> known(used_.begin(), used_.end());
   for (const auto& item : node_.items()) {

@@ -119,23 +119,6 @@ std::vector<Override> parseSet(const json& node, const std::string& file) {
   return set;
 }
 
-std::vector<std::string> parsePointers(ObjectReader& reader) {
-  std::vector<std::string> pointers;
-  if (reader.has("pointer")) {
-    pointers.push_back(reader.string("pointer"));
-  } else {
-    const json& list = reader.child("pointers");
-    if (!list.is_array() || list.empty()) reader.fail("pointers", "expected a non-empty array of JSON pointers");
-    for (const json& p : list) {
-      if (!p.is_string()) reader.fail("pointers", "every element must be a JSON pointer string");
-      pointers.push_back(p.get<std::string>());
-    }
-  }
-  for (const std::string& p : pointers)
-    if (p.empty() || p[0] != '/') reader.fail(reader.has("pointer") ? "pointer" : "pointers", "'" + p + "' is not a JSON pointer");
-  return pointers;
-}
-
 std::vector<Factor> parseFactors(const json& node, const std::string& file) {
   if (!node.is_array()) throw InputError(file, "/factors", "expected an array of factors");
   std::vector<Factor> factors;
@@ -147,7 +130,7 @@ std::vector<Factor> parseFactors(const json& node, const std::string& file) {
     Factor factor;
     factor.name = reader.string("name");
     if (!names.insert(factor.name).second) reader.fail("name", "factor '" + factor.name + "' appears twice");
-    factor.pointers = parsePointers(reader);
+    factor.pointers = reader.pointerList("pointer", "pointers");
     const json& levels = reader.child("levels");
     if (!levels.is_array() || levels.empty()) reader.fail("levels", "expected a non-empty array of values");
     for (const json& level : levels) {

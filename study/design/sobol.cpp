@@ -39,32 +39,6 @@ SobolDistribution parseDistribution(const json& node, const std::string& file, c
   return distribution;
 }
 
-std::vector<std::string> parsePointerList(ObjectReader& reader) {
-  std::vector<std::string> pointers;
-  if (reader.has("pointer") == reader.has("pointers")) reader.fail("pointer", "give exactly one of pointer and pointers");
-  if (reader.has("pointer")) {
-    pointers.push_back(reader.string("pointer"));
-  } else {
-    const json& list = reader.child("pointers");
-    if (!list.is_array() || list.empty()) reader.fail("pointers", "expected a non-empty array of JSON pointers");
-    for (const json& p : list) {
-      if (!p.is_string()) reader.fail("pointers", "every element must be a JSON pointer string");
-      pointers.push_back(p.get<std::string>());
-    }
-  }
-  for (const std::string& p : pointers)
-    if (p.empty() || p[0] != '/') reader.fail(reader.has("pointer") ? "pointer" : "pointers", "'" + p + "' is not a JSON pointer");
-  return pointers;
-}
-
-std::size_t count(ObjectReader& reader, const std::string& key, std::size_t fallback, std::size_t minimum) {
-  if (!reader.has(key)) return fallback;
-  const json& value = reader.child(key);
-  if (!value.is_number_integer() || value.get<long long>() < static_cast<long long>(minimum))
-    reader.fail(key, "expected an integer >= " + std::to_string(minimum));
-  return value.get<std::size_t>();
-}
-
 // The unit of the {"value", "unit"} pair holding the number at `pointer`, or empty.
 std::string unitAt(const json& document, const std::string& pointer) {
   for (std::string parent = pointer; !parent.empty();) {
@@ -95,18 +69,18 @@ std::shared_ptr<const Method> SobolMethod::parse(ObjectReader& reader) {
     parameter.name = item.string("name");
     if (!names.insert(parameter.name).second) item.fail("name", "parameter '" + parameter.name + "' appears twice");
     parameter.label = item.string("label", parameter.name);
-    parameter.pointers = parsePointerList(item);
+    parameter.pointers = item.pointerList("pointer", "pointers");
     parameter.unit = item.string("unit", "");
     parameter.description = item.string("description", "");
     parameter.distribution = parseDistribution(item.child("distribution"), file, item.childPath("distribution"));
     item.finish();
     method->parameters.push_back(std::move(parameter));
   }
-  method->samples = count(reader, "samples", 64, 2);
+  method->samples = reader.count("samples", 64, 2);
   if (const json* sequence = reader.optionalChild("sequence")) {
     if (!sequence->is_object()) reader.fail("sequence", "expected {\"skip\": 0, \"scramble\": \"digital_shift\" or \"none\", \"seed\": 1}");
     ObjectReader item(*sequence, file, reader.childPath("sequence"));
-    method->skip = count(item, "skip", 0, 0);
+    method->skip = item.count("skip", 0, 0);
     const std::string scramble = item.string("scramble", "digital_shift");
     if (scramble != "none" && scramble != "digital_shift")
       item.fail("scramble", "unknown scramble '" + scramble + "' (known: digital_shift, none)");
@@ -126,7 +100,7 @@ std::shared_ptr<const Method> SobolMethod::parse(ObjectReader& reader) {
   if (const json* bootstrap = reader.optionalChild("bootstrap")) {
     if (!bootstrap->is_object()) reader.fail("bootstrap", "expected {\"resamples\": 1000, \"confidence\": 0.95}");
     ObjectReader item(*bootstrap, file, reader.childPath("bootstrap"));
-    method->resamples = count(item, "resamples", 1000, 10);
+    method->resamples = item.count("resamples", 1000, 10);
     method->confidence = item.number("confidence", 0.95);
     requireRange(method->confidence, 0.0, 1.0, file, item.childPath("confidence"));
     item.finish();
