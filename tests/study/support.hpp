@@ -87,6 +87,20 @@ inline int waitExit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// `crater study run DESIGN --out OUT --no-plot` (output into `log`); returns the exit code.
+inline int runStudy(const std::filesystem::path& design, const std::filesystem::path& out, const std::filesystem::path& log,
+                    const std::string& launcher = "") {
+  return runCrater("study run " + quoted(design.string()) + " --out " + quoted(out.string()) + " --no-plot", log, launcher);
+}
+
+// Temporary files under `root` left by writes of NAME (NAME.tmp.<pid>); any name when empty.
+inline int countTemporaries(const std::filesystem::path& root, const std::string& name = "") {
+  int count = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root))
+    if (entry.path().filename().string().find(name + ".tmp.") != std::string::npos) ++count;
+  return count;
+}
+
 // Sealed run records in a campaign folder.
 inline int countRecords(const std::filesystem::path& out) {
   int count = 0;

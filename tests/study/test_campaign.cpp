@@ -37,8 +37,7 @@ TEST_CASE("an analytic model Q = c V^a W^b gives EI close to a and b and PC = a^
   const fs::path dir = scratch("analytic");
   const double a = 1.5, b = 0.5;
   const fs::path design = writeDesign(dir, analyticDesign({300.0, 1000.0, 3100.0}, a, b));
-  REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()) + " --no-plot",
-                    dir / "run.log") == 0);
+  REQUIRE(runStudy(design, dir / "out", dir / "run.log") == 0);
   const std::string text = readText(dir / "out/report.json");
   CHECK(text.find("NaN") == std::string::npos);
   const json report = json::parse(text);
@@ -84,8 +83,7 @@ TEST_CASE("failed runs are recorded and indices degrade or become null with reas
   SECTION("one side fails: degraded one-sided slope") {
     // V = 3100 * 1.05 = 3255 fails; 2945 and every run at 1000 m/s succeed.
     const fs::path design = writeDesign(dir, analyticDesign({1000.0, 3100.0}, 2, 1, {{"fail_above_V", 3200}}));
-    REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()) + " --no-plot",
-                      dir / "run.log") == 0);
+    REQUIRE(runStudy(design, dir / "out", dir / "run.log") == 0);
     const json report = readJson(dir / "out/report.json");
     CHECK(report["runs"]["failed"] == 1);
     REQUIRE(report["failures"].size() == 1);
@@ -112,8 +110,7 @@ TEST_CASE("failed runs are recorded and indices degrade or become null with reas
   }
   SECTION("the base run fails: indices null with the reason") {
     const fs::path design = writeDesign(dir, analyticDesign({1000.0, 3100.0}, 2, 1, {{"fail_above_V", 3000}}));
-    REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()) + " --no-plot",
-                      dir / "run.log") == 0);
+    REQUIRE(runStudy(design, dir / "out", dir / "run.log") == 0);
     const std::string text = readText(dir / "out/report.json");
     CHECK(text.find("NaN") == std::string::npos);
     const json report = json::parse(text);
@@ -128,8 +125,7 @@ TEST_CASE("failed runs are recorded and indices degrade or become null with reas
   }
   SECTION("a malformed results.json is a failed run") {
     const fs::path design = writeDesign(dir, analyticDesign({1000.0}, 2, 1, {{"garbage_above_V", 1040}}));
-    REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()) + " --no-plot",
-                      dir / "run.log") == 0);
+    REQUIRE(runStudy(design, dir / "out", dir / "run.log") == 0);
     const json report = readJson(dir / "out/report.json");
     REQUIRE(report["failures"].size() == 1);
     CHECK(report["failures"][0]["reason"].get<std::string>().find("not valid JSON") != std::string::npos);
@@ -139,8 +135,7 @@ TEST_CASE("failed runs are recorded and indices degrade or become null with reas
 TEST_CASE("a campaign killed with SIGKILL and resumed gives the uninterrupted report", "[study][campaign][resume]") {
   const fs::path dir = scratch("sigkill");
   const fs::path design = writeDesign(dir, analyticDesign({300.0, 1000.0, 2000.0, 3100.0}, 1.2, 0.3, {{"sleep_ms", 40}}));
-  REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "whole").string()) + " --no-plot",
-                    dir / "whole.log") == 0);
+  REQUIRE(runStudy(design, dir / "whole", dir / "whole.log") == 0);
 
   const pid_t pid = spawnCrater({"study", "run", design.string(), "--out", (dir / "killed").string(), "--no-plot"}, dir / "killed.log");
   REQUIRE(waitForRecords(dir / "killed", 6, 30));
@@ -172,8 +167,7 @@ TEST_CASE("SIGTERM stops a campaign cleanly and resumably", "[study][campaign][r
   CHECK(!fs::exists(dir / "out/lock"));
   CHECK(readText(dir / "run.log").find("crater study resume") != std::string::npos);
   REQUIRE(runCrater("study resume " + quoted((dir / "out").string()) + " --no-plot", dir / "resume.log") == 0);
-  REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "whole").string()) + " --no-plot",
-                    dir / "whole.log") == 0);
+  REQUIRE(runStudy(design, dir / "whole", dir / "whole.log") == 0);
   CHECK(readJson(dir / "out/report.json")["base_points"] == readJson(dir / "whole/report.json")["base_points"]);
 }
 
@@ -218,8 +212,7 @@ TEST_CASE("a second campaign on a folder in use is refused", "[study][campaign]"
   const fs::path design = writeDesign(dir, analyticDesign({300.0, 1000.0}, 1.2, 0.3, {{"sleep_ms", 100}}));
   const pid_t pid = spawnCrater({"study", "run", design.string(), "--out", (dir / "out").string(), "--no-plot"}, dir / "first.log");
   REQUIRE(waitForRecords(dir / "out", 1, 30));
-  CHECK(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()) + " --no-plot",
-                  dir / "second.log") == 2);
+  CHECK(runStudy(design, dir / "out", dir / "second.log") == 2);
   CHECK(readText(dir / "second.log").find("in use by pid " + std::to_string(pid)) != std::string::npos);
   kill(pid, SIGTERM);
   waitExit(pid);
@@ -228,8 +221,7 @@ TEST_CASE("a second campaign on a folder in use is refused", "[study][campaign]"
 TEST_CASE("study diff prints values and a summary with exit codes 0 1 2", "[study][diff]") {
   const fs::path dir = scratch("diff");
   const fs::path design = writeDesign(dir, analyticDesign({300.0, 1000.0}, 1.2, 0.3));
-  REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "out").string()) + " --no-plot",
-                    dir / "run.log") == 0);
+  REQUIRE(runStudy(design, dir / "out", dir / "run.log") == 0);
   const fs::path report = dir / "out/report.json";
   const std::string ours = quoted(report.string());
   CHECK(runCrater("study diff " + ours + " " + ours, dir / "same.log") == 0);

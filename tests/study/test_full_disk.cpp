@@ -20,16 +20,8 @@ namespace {
 
 constexpr int kExitOutputError = 4;
 
-int runWith(const std::string& variable, const std::string& value, const std::string& args, const fs::path& log) {
-  return runCrater(args, log, "env " + variable + "=" + quoted(value));
-}
-
-int temporaries(const fs::path& root) {
-  int count = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.path().filename().string().find(".tmp.") != std::string::npos) ++count;
-  return count;
-}
+// The launcher that makes the Nth write of FILE fail with ENOSPC ("FILE:N", atomic_file.cpp).
+std::string failWrite(const std::string& file_and_count) { return "env CRATER_TEST_FAIL_WRITE=" + quoted(file_and_count); }
 
 // A tmpfs of `size` mounted on `dir` for the test's lifetime, if this process may mount.
 class TinyDisk {
@@ -60,12 +52,9 @@ class TinyDisk {
 TEST_CASE("no space for a record: exit 4 naming the file, records so far kept, resume completes", "[study][disk]") {
   const fs::path dir = scratch("enospc-record");
   const fs::path design = writeDesign(dir, analyticDesign({300.0, 1000.0, 3100.0}, 1.2, 0.3));
-  REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "whole").string()) + " --no-plot",
-                    dir / "whole.log") == 0);
+  REQUIRE(runStudy(design, dir / "whole", dir / "whole.log") == 0);
   const fs::path out = dir / "full";
-  CHECK(runWith("CRATER_TEST_FAIL_WRITE", "run.json:3",
-                "study run " + quoted(design.string()) + " --out " + quoted(out.string()) + " --no-plot", dir / "full.log") ==
-        kExitOutputError);
+  CHECK(runStudy(design, out, dir / "full.log", failWrite("run.json:3")) == kExitOutputError);
   const std::string log = readText(dir / "full.log");
   INFO(log);
   CHECK(log.find("cannot write '" + (out / "runs").string()) != std::string::npos);
@@ -73,7 +62,7 @@ TEST_CASE("no space for a record: exit 4 naming the file, records so far kept, r
   CHECK(log.find("No space left on device") != std::string::npos);
   CHECK(log.find("the 2 of 15 run records written so far are kept") != std::string::npos);
   CHECK(countRecords(out) == 2);
-  CHECK(temporaries(out) == 0);  // the failed write removed its temporary
+  CHECK(countTemporaries(out) == 0);  // the failed write removed its temporary
   CHECK_FALSE(fs::exists(out / "report.json"));
   CHECK_FALSE(fs::exists(out / "lock"));
   REQUIRE(runCrater("study resume " + quoted(out.string()) + " --no-plot", dir / "resume.log") == 0);
@@ -85,8 +74,7 @@ TEST_CASE("no space for the report: exit 4, every record kept, resume writes the
   const fs::path dir = scratch("enospc-report");
   const fs::path design = writeDesign(dir, analyticDesign({300.0, 1000.0}, 1.2, 0.3));
   const fs::path out = dir / "out";
-  const std::string run = "study run " + quoted(design.string()) + " --out " + quoted(out.string()) + " --no-plot";
-  CHECK(runWith("CRATER_TEST_FAIL_WRITE", "report.json:1", run, dir / "full.log") == kExitOutputError);
+  CHECK(runStudy(design, out, dir / "full.log", failWrite("report.json:1")) == kExitOutputError);
   const std::string log = readText(dir / "full.log");
   INFO(log);
   CHECK(log.find("cannot write '" + (out / "report.json.tmp.").string()) != std::string::npos);
@@ -108,11 +96,9 @@ TEST_CASE("a campaign on a real 512 KiB tmpfs stops at the full disk and resumes
   }
   const std::vector<double> velocities = {300, 500, 700, 900, 1100, 1300, 1500, 1700, 1900, 2100, 2300, 2500};
   const fs::path design = writeDesign(dir, analyticDesign(velocities, 1.2, 0.3));
-  REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "whole").string()) + " --no-plot",
-                    dir / "whole.log") == 0);
+  REQUIRE(runStudy(design, dir / "whole", dir / "whole.log") == 0);
   const fs::path out = dir / "disk/campaign";
-  CHECK(runCrater("study run " + quoted(design.string()) + " --out " + quoted(out.string()) + " --no-plot", dir / "full.log") ==
-        kExitOutputError);
+  CHECK(runStudy(design, out, dir / "full.log") == kExitOutputError);
   const std::string log = readText(dir / "full.log");
   INFO(log);
   CHECK(log.find("No space left on device") != std::string::npos);
@@ -149,8 +135,7 @@ TEST_CASE("simulate on a full disk exits 4 naming snapshots.h5, and a read-only 
   REQUIRE(disk.resize("16m"));
   REQUIRE(disk.makeReadOnly());
   const fs::path design = writeDesign(dir, analyticDesign({1000.0}, 1.2, 0.3));
-  CHECK(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "disk/ro").string()) + " --no-plot",
-                  dir / "ro.log") == kExitOutputError);
+  CHECK(runStudy(design, dir / "disk/ro", dir / "ro.log") == kExitOutputError);
   log = readText(dir / "ro.log");
   CHECK(log.find((dir / "disk/ro").string()) != std::string::npos);
   CHECK(log.find("Read-only file system") != std::string::npos);

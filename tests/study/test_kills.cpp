@@ -22,14 +22,6 @@ pid_t spawnWith(const std::string& variable, const std::string& value, const std
   return pid;
 }
 
-// Temporary files left by a write that was killed half-way (NAME.tmp.<pid>).
-int temporaries(const fs::path& root, const std::string& name) {
-  int count = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.path().filename().string().rfind(name + ".tmp.", 0) == 0) ++count;
-  return count;
-}
-
 struct Campaign {
   fs::path dir, design, whole;
 };
@@ -40,8 +32,7 @@ Campaign uninterrupted(const std::string& name, const json& model_switches = jso
   c.dir = scratch(name);
   c.design = writeDesign(c.dir, analyticDesign({300.0, 1000.0, 2000.0, 3100.0}, 1.2, 0.3, model_switches));
   c.whole = c.dir / "whole";
-  REQUIRE(runCrater("study run " + quoted(c.design.string()) + " --out " + quoted(c.whole.string()) + " --no-plot",
-                    c.dir / "whole.log") == 0);
+  REQUIRE(runStudy(c.design, c.whole, c.dir / "whole.log") == 0);
   return c;
 }
 
@@ -85,7 +76,7 @@ TEST_CASE("SIGKILL while a record is written: the half-written record is not tak
                               {"study", "run", c.design.string(), "--out", killed.string(), "--no-plot"}, c.dir / "killed.log");
   CHECK(waitExit(pid) == 128 + SIGKILL);
   CHECK(countRecords(killed) == 3);                 // the fourth is only a temporary, half written
-  CHECK(temporaries(killed / "runs", "run.json") == 1);
+  CHECK(countTemporaries(killed / "runs", "run.json") == 1);
   CHECK_FALSE(fs::exists(killed / "report.json"));
   resumeAndCompare(c, killed, "3 already recorded, 17 to run");
 }
@@ -98,7 +89,7 @@ TEST_CASE("SIGKILL while the report is written: the resume writes it without rer
   CHECK(waitExit(pid) == 128 + SIGKILL);
   CHECK(countRecords(killed) == 20);
   CHECK_FALSE(fs::exists(killed / "report.json"));
-  CHECK(temporaries(killed, "report.json") == 1);
+  CHECK(countTemporaries(killed, "report.json") == 1);
   resumeAndCompare(c, killed, "20 already recorded, 0 to run");
 }
 
@@ -113,8 +104,7 @@ TEST_CASE("SIGKILL while study.json is first written: running the design again s
   // resume has nothing to resume and says how to start; run takes over the stale lock and completes.
   CHECK(runCrater("study resume " + quoted(killed.string()) + " --no-plot", c.dir / "resume.log") == 2);
   CHECK(readText(c.dir / "resume.log").find("no study.json") != std::string::npos);
-  REQUIRE(runCrater("study run " + quoted(c.design.string()) + " --out " + quoted(killed.string()) + " --no-plot",
-                    c.dir / "rerun.log") == 0);
+  REQUIRE(runStudy(c.design, killed, c.dir / "rerun.log") == 0);
   CHECK(readText(c.dir / "rerun.log").find("taking over the stale lock") != std::string::npos);
   CHECK(comparable(readJson(killed / "report.json")) == comparable(readJson(c.whole / "report.json")));
 }

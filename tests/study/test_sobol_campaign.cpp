@@ -112,8 +112,7 @@ TEST_CASE("failed runs: the sobol indices are null with the reason, or estimated
 TEST_CASE("a sobol campaign killed with SIGKILL and resumed gives the uninterrupted report", "[study][sobol][campaign][resume]") {
   const fs::path dir = scratch("sobol-sigkill");
   const fs::path design = writeDesign(dir, sobolDesign(8, {{"sleep_ms", 30}}));
-  REQUIRE(runCrater("study run " + quoted(design.string()) + " --out " + quoted((dir / "whole").string()) + " --no-plot",
-                    dir / "whole.log") == 0);
+  REQUIRE(runStudy(design, dir / "whole", dir / "whole.log") == 0);
   const pid_t pid = spawnCrater({"study", "run", design.string(), "--out", (dir / "killed").string(), "--no-plot"}, dir / "killed.log");
   REQUIRE(waitForRecords(dir / "killed", 10, 30));
   kill(pid, SIGKILL);
