@@ -11,6 +11,7 @@ namespace crater {
 namespace {
 
 constexpr int kChunk = 64;           // candidates compacted at a time (stack buffers, no allocation)
+constexpr int kLanes = 8;            // pair terms are computed in groups of 8 slots (a multiple of any vector width)
 constexpr int kMaxStressPower = 12;  // the artificial stress exponent n is validated to 1..12
 
 // The candidates of one chunk that lie inside the support, and their pair terms, one slot each.
@@ -44,15 +45,17 @@ struct Constants {
 // kStress: 0 without artificial stress; n > 0 for a compile-time exponent n; -1 for any n (1..12).
 template <bool kGradient, bool kViscosity, int kStress, bool kXsph>
 inline void pairTerms(const PairView& view, const CubicSpline& kernel, const PairSettings& settings, const Centre& a,
-                      const Constants& k, int count, Chunk& c) {
+                      const Constants& k, int padded, Chunk& c) {
   // Flat views of the per-particle vectors: a gather needs an element stride of 1, 2, 4 or 8
   // doubles' worth of index scale, so b is scaled by hand (2 for Vec2, 3 for Vec3).
   const double* velocity = view.velocity->data();
   const double* stress = view.stress_over_density2->data();
   constexpr bool kArtificialStress = kStress != 0;
   const double* artificial = kArtificialStress ? view.artificial_stress->data() : nullptr;
+  // Fixed-length groups: no scalar remainder loop (which took a sixth of the pair loop's time).
+  for (int group = 0; group < padded; group += kLanes) {
 #pragma omp simd
-  for (int m = 0; m < count; ++m) {
+  for (int m = group; m < group + kLanes; ++m) {
     const std::int32_t b = c.b[m];
     const double dx = c.dx[m], dy = c.dy[m], r2 = c.r2[m];
     const double r = std::sqrt(std::max(r2, k.min_r2));  // two particles on one spot: no division by zero
@@ -112,6 +115,7 @@ inline void pairTerms(const PairView& view, const CubicSpline& kernel, const Pai
       c.sy[m] = weight * dvy;
     }
   }
+  }
 }
 
 // One instantiation per combination of pair terms: the flags are compile-time, so a term that is
@@ -141,7 +145,13 @@ long pairLoop(const PairView& view, const CubicSpline& kernel, const PairSetting
       const int count = keepWithinGathered(neighbour + first, last - first, position, xa.x(), xa.y(), support2, c.b,
                                            c.dx, c.dy, c.r2);
       pairs += count;
-      pairTerms<kGradient, kViscosity, kStress, kXsph>(view, kernel, settings, centre, constants, count, c);
+      // Padding slots up to a whole group: particle a itself at distance 0 (finite terms, never summed).
+      const int padded = (count + kLanes - 1) / kLanes * kLanes;
+      for (int m = count; m < padded; ++m) {
+        c.b[m] = static_cast<std::int32_t>(a);
+        c.dx[m] = c.dy[m] = c.r2[m] = 0.0;
+      }
+      pairTerms<kGradient, kViscosity, kStress, kXsph>(view, kernel, settings, centre, constants, padded, c);
       // Sums in neighbour order: the result does not depend on the vector width or thread count.
       for (int m = 0; m < count; ++m) {
         drho += c.drho[m];
