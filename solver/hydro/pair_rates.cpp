@@ -55,66 +55,66 @@ inline void pairTerms(const PairView& view, const CubicSpline& kernel, const Pai
   // Fixed-length groups: no scalar remainder loop (which took a sixth of the pair loop's time).
   for (int group = 0; group < padded; group += kLanes) {
 #pragma omp simd
-  for (int m = group; m < group + kLanes; ++m) {
-    const std::int32_t b = c.b[m];
-    const double dx = c.dx[m], dy = c.dy[m], r2 = c.r2[m];
-    const double r = std::sqrt(std::max(r2, k.min_r2));  // two particles on one spot: no division by zero
-    const CubicSpline::Pair w_ab = kernel.pair(r, k.inverse_h);
-    const double gx = w_ab.derivative_over_r * dx, gy = w_ab.derivative_over_r * dy;  // grad_a W_ab
-    const double dvx = a.velocity.x() - velocity[2 * b];
-    const double dvy = a.velocity.y() - velocity[2 * b + 1];
-    const double m_b = view.mass[b];
-    const double rho_b = view.density[b];
-    const double inverse_rhobar = 2.0 / (a.density + rho_b);
-    c.drho[m] = m_b * (dvx * gx + dvy * gy);
-    double txx = a.stress_over_density2[0] + stress[3 * b], tyy = a.stress_over_density2[1] + stress[3 * b + 1],
-           txy = a.stress_over_density2[2] + stress[3 * b + 2];
-    if constexpr (kViscosity) {
-      // Only approaching pairs (v_ab . r_ab < 0) feel it: mu = 0 otherwise, so Pi = 0, without a branch.
-      const double vr = std::min(dvx * dx + dvy * dy, 0.0);
-      const double mu = k.h * vr / (r2 + k.eta2h2);
-      const double cbar = 0.5 * (a.sound_speed + view.sound_speed[b]);
-      const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) * inverse_rhobar;
-      txx -= pi_ab;
-      tyy -= pi_ab;
-    }
-    const double w = w_ab.value;
-    if constexpr (kArtificialStress) {
-      // f^n one multiplication at a time. With n known at compile time (the common n = 4): n - 1
-      // multiplications. Otherwise a fixed trip count, branch-free: each factor is ratio (p < n)
-      // or exactly 1 (use_ratio[p] = 1 or 0), so both paths give the same product, bit for bit.
-      const double ratio = w * k.inverse_w_d;
-      double fn = ratio;
-      if constexpr (kStress > 0) {
-#pragma GCC unroll 16
-        for (int p = 1; p < kStress; ++p) fn *= ratio;
-      } else {
-#pragma GCC unroll 16
-        for (int p = 1; p < kMaxStressPower; ++p)
-          fn *= k.use_ratio[static_cast<std::size_t>(p)] * ratio + (1.0 - k.use_ratio[static_cast<std::size_t>(p)]);
+    for (int m = group; m < group + kLanes; ++m) {
+      const std::int32_t b = c.b[m];
+      const double dx = c.dx[m], dy = c.dy[m], r2 = c.r2[m];
+      const double r = std::sqrt(std::max(r2, k.min_r2));  // two particles on one spot: no division by zero
+      const CubicSpline::Pair w_ab = kernel.pair(r, k.inverse_h);
+      const double gx = w_ab.derivative_over_r * dx, gy = w_ab.derivative_over_r * dy;  // grad_a W_ab
+      const double dvx = a.velocity.x() - velocity[2 * b];
+      const double dvy = a.velocity.y() - velocity[2 * b + 1];
+      const double m_b = view.mass[b];
+      const double rho_b = view.density[b];
+      const double inverse_rhobar = 2.0 / (a.density + rho_b);
+      c.drho[m] = m_b * (dvx * gx + dvy * gy);
+      double txx = a.stress_over_density2[0] + stress[3 * b], tyy = a.stress_over_density2[1] + stress[3 * b + 1],
+             txy = a.stress_over_density2[2] + stress[3 * b + 2];
+      if constexpr (kViscosity) {
+        // Only approaching pairs (v_ab . r_ab < 0) feel it: mu = 0 otherwise, so Pi = 0, without a branch.
+        const double vr = std::min(dvx * dx + dvy * dy, 0.0);
+        const double mu = k.h * vr / (r2 + k.eta2h2);
+        const double cbar = 0.5 * (a.sound_speed + view.sound_speed[b]);
+        const double pi_ab = (-settings.alpha * cbar * mu + settings.beta * mu * mu) * inverse_rhobar;
+        txx -= pi_ab;
+        tyy -= pi_ab;
       }
-      txx += fn * (a.artificial_stress[0] + artificial[3 * b]);
-      tyy += fn * (a.artificial_stress[1] + artificial[3 * b + 1]);
-      txy += fn * (a.artificial_stress[2] + artificial[3 * b + 2]);
+      const double w = w_ab.value;
+      if constexpr (kArtificialStress) {
+        // f^n one multiplication at a time. With n known at compile time (the common n = 4): n - 1
+        // multiplications. Otherwise a fixed trip count, branch-free: each factor is ratio (p < n)
+        // or exactly 1 (use_ratio[p] = 1 or 0), so both paths give the same product, bit for bit.
+        const double ratio = w * k.inverse_w_d;
+        double fn = ratio;
+        if constexpr (kStress > 0) {
+#pragma GCC unroll 16
+          for (int p = 1; p < kStress; ++p) fn *= ratio;
+        } else {
+#pragma GCC unroll 16
+          for (int p = 1; p < kMaxStressPower; ++p)
+            fn *= k.use_ratio[static_cast<std::size_t>(p)] * ratio + (1.0 - k.use_ratio[static_cast<std::size_t>(p)]);
+        }
+        txx += fn * (a.artificial_stress[0] + artificial[3 * b]);
+        tyy += fn * (a.artificial_stress[1] + artificial[3 * b + 1]);
+        txy += fn * (a.artificial_stress[2] + artificial[3 * b + 2]);
+      }
+      const double fx = txx * gx + txy * gy;
+      const double fy = txy * gx + tyy * gy;
+      c.ax[m] = m_b * fx;
+      c.ay[m] = m_b * fy;
+      c.de[m] = 0.5 * m_b * (dvx * fx + dvy * fy);
+      if constexpr (kGradient) {
+        const double volume = m_b / rho_b;
+        c.lxx[m] = volume * dvx * gx;
+        c.lxy[m] = volume * dvx * gy;
+        c.lyx[m] = volume * dvy * gx;
+        c.lyy[m] = volume * dvy * gy;
+      }
+      if constexpr (kXsph) {
+        const double weight = m_b * w * inverse_rhobar;
+        c.sx[m] = weight * dvx;
+        c.sy[m] = weight * dvy;
+      }
     }
-    const double fx = txx * gx + txy * gy;
-    const double fy = txy * gx + tyy * gy;
-    c.ax[m] = m_b * fx;
-    c.ay[m] = m_b * fy;
-    c.de[m] = 0.5 * m_b * (dvx * fx + dvy * fy);
-    if constexpr (kGradient) {
-      const double volume = m_b / rho_b;
-      c.lxx[m] = volume * dvx * gx;
-      c.lxy[m] = volume * dvx * gy;
-      c.lyx[m] = volume * dvy * gx;
-      c.lyy[m] = volume * dvy * gy;
-    }
-    if constexpr (kXsph) {
-      const double weight = m_b * w * inverse_rhobar;
-      c.sx[m] = weight * dvx;
-      c.sy[m] = weight * dvy;
-    }
-  }
   }
 }
 

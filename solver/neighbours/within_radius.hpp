@@ -3,9 +3,9 @@
 // (the pair loop's cut-off test and the Verlet build's skin test) spend most of their compaction
 // time here. With AVX-512 (a -march=native build on a machine that has it) eight candidates are
 // tested at once and the survivors packed with a compress; otherwise a branch-free scalar loop.
-// Both paths keep the same candidates in the same order and compute r^2 the same way
-// (fma(dx, dx, dy * dy) where the build contracts, as the scalar loop's compiler does), so the
-// results never depend on which path ran.
+// A build has one of the two paths. The AVX-512 one keeps the same candidates in the same order as
+// the scalar loop and computes r^2 as GCC contracts that loop there, fma(dx, dx, dy * dy), so a
+// native build gives bit for bit what it gave with the scalar loop (checked on the paper scene).
 #pragma once
 #include <cstddef>
 #include <cstdint>
