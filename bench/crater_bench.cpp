@@ -9,17 +9,20 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "bench/block_minima.hpp"
 #include "crater/atomic_file.hpp"
 #include "crater/version.hpp"
 
@@ -212,6 +215,7 @@ int main(int argc, char** argv) {
   bool full = true;
   double quiet_s = 3, patience_s = 600;
   int repeat = 3;
+  double block_s = 0.1;
   std::string out = std::string(CRATER_SOURCE_DIR) + "/results/bench/bench.json";
   app.add_option("--scene", scene, "scene file (default: the paper scene)");
   app.add_option("--crater", crater, "crater executable to measure");
@@ -228,6 +232,10 @@ int main(int argc, char** argv) {
   app.add_option("--repeat", repeat,
                  "runs per case; the fastest is reported (the least disturbed by this VM's neighbours), all are listed")
       ->capture_default_str()->check(CLI::Range(1, 100));
+  app.add_option("--block-seconds", block_s,
+                 "block length for ns_per_particle_step_block_minima: consecutive steps are grouped into blocks of at "
+                 "least this wall time (in the first run), and each block's fastest run is summed")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--out", out, "where the JSON goes")->capture_default_str();
   std::string lmp, deck = std::string(CRATER_SOURCE_DIR) + "/bench/machdyn/in.impact_ulsph";
   std::string machdyn_out = std::string(CRATER_SOURCE_DIR) + "/results/bench/machdyn.json";
@@ -266,6 +274,7 @@ int main(int argc, char** argv) {
                                            "--set", "/end_time/value=" + end,
                                            "--set", "/output/snapshots/value=[0," + end + "]",
                                            "--threads", std::to_string(bench_case.threads),
+                                           "--step-times",
                                            "--out", (dir / "run").string()};
     std::cerr << "[" << c + 1 << "/" << cases.size() << (repeat > 1 ? ", run " + std::to_string(rep + 1) + "/" + std::to_string(repeat) : std::string())
               << "] d = " << bench_case.spacing_mm << " mm, "
@@ -295,49 +304,77 @@ int main(int argc, char** argv) {
                   {"bytes_per_particle_store", record["bytes_per_particle"]},
                   {"peak_rss_bytes_per_particle", 1024.0 * static_cast<double>(child.max_rss_kib) / particles},
                   {"stage_times_s", record["stage_times_s"]}, {"stage_shares", shares},
-                  {"metrics", record["metrics"]}});
+                  {"metrics", record["metrics"]}, {"step_wall_s", record["step_wall_s"]},
+                  {"setup_wall_s", record["setup_wall_s"]}});
     std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step, " << record["wall_time_s"].get<double>()
               << " s\n";
     return entry;
   };
+  // Round-robin over the cases (run 1 of every case, then run 2, ...), so that each case's runs are
+  // spread over the whole bench and every case meets the same mix of quiet and busy spells.
+  std::vector<std::vector<json>> runs(cases.size());
+  std::vector<bool> failed(cases.size(), false);
+  for (int rep = 0; rep < repeat; ++rep)
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      if (failed[c]) continue;
+      json entry = runOnce(c, rep);
+      failed[c] = entry["status"] == "failed";
+      runs[c].push_back(std::move(entry));
+    }
   for (std::size_t c = 0; c < cases.size(); ++c) {
+    if (failed[c]) {
+      results.push_back(runs[c].back());
+      continue;
+    }
     json best;
     json samples = json::array();
-    for (int rep = 0; rep < repeat; ++rep) {
-      json entry = runOnce(c, rep);
-      if (entry["status"] == "failed") {
-        best = entry;
-        break;
-      }
+    std::vector<std::vector<double>> step_times;  // per run, each step's wall time
+    for (json& entry : runs[c]) {
+      step_times.push_back(entry["step_wall_s"].get<std::vector<double>>());
+      entry.erase("step_wall_s");
+      entry.erase("setup_wall_s");
       samples.push_back(entry["ns_per_particle_step"]);
-      if (best.is_null() || entry["wall_time_s"].get<double>() < best["wall_time_s"].get<double>()) best = std::move(entry);
+      if (best.is_null() || entry["wall_time_s"].get<double>() < best["wall_time_s"].get<double>()) best = entry;
     }
-    if (best["status"] != "failed") {
-      best["runs"] = samples.size();
-      best["ns_per_particle_step_all_runs"] = samples;
-    }
+    best["runs"] = samples.size();
+    best["ns_per_particle_step_all_runs"] = samples;
+    for (const auto& run : step_times)
+      if (run.size() != step_times.front().size()) {
+        std::cerr << "crater_bench: the runs of case " << c + 1 << " took different step counts: the solver is not deterministic\n";
+        return 1;
+      }
+    const crater::bench::BlockMinima minima = crater::bench::blockMinima(step_times, block_s);
+    const double particle_steps = best["particles"].get<double>() * static_cast<double>(step_times.front().size());
+    best["stepping_s_block_minima"] = minima.seconds;
+    best["blocks"] = minima.blocks;
+    best["ns_per_particle_step_block_minima"] = particle_steps > 0 ? 1e9 * minima.seconds / particle_steps : 0.0;
     results.push_back(best);
   }
   fs::remove_all(scratch);
 
   // Derived: thread speed-up per size, and how flat the cost per particle-step is over sizes.
+  // Each figure twice: from the fastest whole run, and from each block's fastest run (block_minima).
   json summary = json::object();
-  for (const int t : thread_counts) {
-    double lo = 1e300, hi = 0;
-    for (const auto& r : results)
-      if (r["kind"] == "window" && r["threads"] == t && r["status"] == "completed") {
-        lo = std::min(lo, r["ns_per_particle_step"].get<double>());
-        hi = std::max(hi, r["ns_per_particle_step"].get<double>());
-      }
-    if (hi > 0) summary["cost_spread_over_sizes_threads_" + std::to_string(t)] = hi / lo;
-  }
+  for (const int t : thread_counts)
+    for (const std::string estimator : {"ns_per_particle_step", "ns_per_particle_step_block_minima"}) {
+      double lo = 1e300, hi = 0;
+      for (const auto& r : results)
+        if (r["kind"] == "window" && r["threads"] == t && r["status"] == "completed") {
+          lo = std::min(lo, r[estimator].get<double>());
+          hi = std::max(hi, r[estimator].get<double>());
+        }
+      const std::string suffix = estimator == "ns_per_particle_step" ? "" : "_block_minima";
+      if (hi > 0) summary["cost_spread_over_sizes_threads_" + std::to_string(t) + suffix] = hi / lo;
+    }
   json speedups = json::array();
   for (const auto& a : results)
     for (const auto& b : results)
       if (a["kind"] == b["kind"] && a["spacing_mm"] == b["spacing_mm"] && a["end_time_us"] == b["end_time_us"] &&
           a["threads"] == 1 && b["threads"].get<int>() > 1 && a["status"] == "completed" && b["status"] == "completed")
         speedups.push_back({{"kind", a["kind"]}, {"spacing_mm", a["spacing_mm"]}, {"threads", b["threads"]},
-                            {"speedup", a["wall_time_s"].get<double>() / b["wall_time_s"].get<double>()}});
+                            {"speedup", a["wall_time_s"].get<double>() / b["wall_time_s"].get<double>()},
+                            {"speedup_block_minima", a["stepping_s_block_minima"].get<double>() /
+                                                         b["stepping_s_block_minima"].get<double>()}});
   summary["thread_speedup"] = speedups;
 
   const json report{{"schema", "crater-bench/1"},
@@ -346,11 +383,16 @@ int main(int argc, char** argv) {
                     {"date_utc", nowUtc()},
                     {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
                     {"scene", scene},
-                    {"protocol", "each case `repeat` `crater simulate` processes, the fastest reported (all in "
+                    {"protocol", "each case `repeat` `crater simulate` processes, round-robin over the cases, the fastest reported (all in "
                                  "ns_per_particle_step_all_runs); window cases simulate the first window_us of the "
                                  "impact at every size, paper cases the whole 8 us at d = 0.1 mm; ns_per_particle_step = "
-                                 "stepping wall time / (particles x steps)"},
+                                 "stepping wall time / (particles x steps); ns_per_particle_step_block_minima = the stepping "
+                                 "time summed over blocks of consecutive steps (at least block_s each), each block's "
+                                 "fastest run (runs are bit-identical, so a block is the same work in each), / (particles x "
+                                 "steps): the same estimator at every size, where the fastest whole run favours cases "
+                                 "short enough to fit between this VM's bursts of foreign load"},
                     {"repeat", repeat},
+                    {"block_s", block_s},
                     {"window_us", window_us},
                     {"cases", results},
                     {"summary", summary}};

@@ -161,6 +161,11 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
   }
   Progress progress(options.progress, scene.end_time);
   double dt = dt_initial;
+  // Each step's wall time (stepping, diagnostics, output), when asked: a deterministic run does
+  // the same work at step k every time, so a benchmark can take each step's fastest of several runs.
+  const double setup_wall_s = wall();
+  std::vector<double> step_wall_s;
+  double step_start_s = setup_wall_s;
   try {
     while (next_output < scene.snapshot_times.size()) {
       const double target = scene.snapshot_times[next_output];
@@ -188,7 +193,10 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
         ++next_output;
       }
       diagnose(t, step, at_output);
-      progress.update(t, step, dt, wall());
+      const double now_s = wall();
+      progress.update(t, step, dt, now_s);
+      if (options.record_step_times) step_wall_s.push_back(now_s - step_start_s);
+      step_start_s = now_s;
       if (options.on_step) options.on_step();
       if (options.stop_requested && options.stop_requested->load()) {
         result.interrupted = true;
@@ -271,6 +279,10 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
   const double wall_s = wall();
   record["wall_time_s"] = wall_s;
   record["ns_per_particle_step"] = step > 0 ? wall_s * 1e9 / (static_cast<double>(store.size()) * step) : 0.0;
+  if (options.record_step_times) {
+    record["setup_wall_s"] = setup_wall_s;
+    record["step_wall_s"] = step_wall_s;
+  }
   writeFileAtomic(out_dir / "run.json", record.dump(2) + "\n");
   return result;
 }

@@ -17,6 +17,7 @@ struct RunOptions {
   bool progress = true;                // progress line on stderr (time, step, dt, ETA)
   bool write_snapshots = true;         // snapshots.h5 + snapshots.xdmf
   double wall_time_limit_s = 0;        // 0 = none; exceeding it fails the run
+  bool record_step_times = false;      // run.json "step_wall_s": each step's wall time (for benchmarks)
   const std::atomic<bool>* stop_requested = nullptr;  // polled every step (SIGTERM/SIGINT)
   std::function<void()> on_step;       // called once per step (e.g. rank 0 serving MPI work requests)
 };

@@ -18,6 +18,7 @@ void addSimulateCommand(CLI::App& app, Action& action) {
     bool quiet = false;
     bool no_snapshots = false;
     double wall_limit = 0;
+    bool step_times = false;
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand("simulate", "Run one SPH impact simulation of a scene");
@@ -32,6 +33,8 @@ void addSimulateCommand(CLI::App& app, Action& action) {
   command->add_flag("--quiet", options->quiet, "No progress line on stderr");
   command->add_flag("--no-snapshots", options->no_snapshots, "Write run.json only");
   command->add_option("--wall-time-limit", options->wall_limit, "Fail the run after this many seconds (0: none)");
+  command->add_flag("--step-times", options->step_times,
+                    "Also write each step's wall time to run.json (step_wall_s, setup_wall_s), as crater_bench does");
   command->callback([options, &action] {
     action = [options] {
       std::vector<Override> overrides;
@@ -42,6 +45,7 @@ void addSimulateCommand(CLI::App& app, Action& action) {
       run.progress = !options->quiet;
       run.write_snapshots = !options->no_snapshots;
       run.wall_time_limit_s = options->wall_limit;
+      run.record_step_times = options->step_times;
       const RunResult result = simulate(scene, options->out, run);
       const auto& m = result.record["metrics"];
       const auto show = [](const nlohmann::json& v) { return v.is_null() ? std::string("n/a") : std::to_string(v.get<double>()); };
