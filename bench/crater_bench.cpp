@@ -130,73 +130,104 @@ std::string nowUtc() {
   return text;
 }
 
-// MACHDYN's deck and our paper scene back to back: 1 rank vs 1 thread, then 2 ranks vs 2 threads.
+// MACHDYN's deck and our paper scene back to back: 1 rank vs 1 thread, then 2 ranks vs 2 threads,
+// `repeat` rounds of these pairs. Each code's fastest run gives the ratio; so does each pair.
 int versusMachdyn(const std::string& lmp, const std::string& crater, const std::string& scene, const std::string& deck,
-                  double quiet_s, double patience_s, const std::string& out) {
+                  double quiet_s, double patience_s, int repeat, const std::string& out) {
   const fs::path scratch = fs::temp_directory_path() / ("crater-machdyn-" + std::to_string(getpid()));
+  const auto runMachdyn = [&](int workers, int rep) -> json {
+    const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
+    const fs::path dir = scratch / ("lammps" + std::to_string(workers) + "-" + std::to_string(rep));
+    fs::create_directories(dir);
+    std::vector<std::string> command;
+    if (workers > 1) command = {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(workers)};
+    for (const std::string& a : {lmp, std::string("-in"), deck, std::string("-log"), (dir / "log.lammps").string(),
+                                 std::string("-screen"), std::string("none"), std::string("-var"), std::string("dumpfinal"),
+                                 std::string("0")})
+      command.push_back(a);
+    std::cerr << "[round " << rep + 1 << "/" << repeat << "] MACHDYN, " << workers << " MPI rank(s) ... " << std::flush;
+    const fs::path cwd = fs::current_path();
+    fs::current_path(dir);
+    const Child child = runChild(command, dir / "stderr.txt");
+    fs::current_path(cwd);
+    json loop = lammpsLoop(dir / "log.lammps");
+    if (child.status != 0 || loop.is_null()) {
+      std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
+      return nullptr;
+    }
+    loop["foreign_load_cores"] = child.foreign_cores;
+    loop["started_on_quiet_machine"] = quiet;
+    std::cerr << loop["ns_per_particle_step"].get<double>() << " ns/particle-step\n";
+    return loop;
+  };
+  const auto runCrater = [&](int workers, int rep) -> json {
+    const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
+    const fs::path dir = scratch / ("crater" + std::to_string(workers) + "-" + std::to_string(rep));
+    fs::create_directories(dir);
+    std::cerr << "[round " << rep + 1 << "/" << repeat << "] Crater, " << workers << " thread(s) ... " << std::flush;
+    const Child child = runChild({crater, "simulate", scene, "--set", "/output/snapshots/value=[0,8]", "--threads",
+                                  std::to_string(workers), "--out", (dir / "run").string()},
+                                 dir / "stderr.txt");
+    std::ifstream record_file(dir / "run" / "run.json");
+    if (child.status != 0 || !record_file) {
+      std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
+      return nullptr;
+    }
+    const json record = json::parse(record_file);
+    std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step\n";
+    return {{"wall_time_s", record["wall_time_s"]}, {"steps", record["steps"]}, {"particles", record["particles"]},
+            {"ns_per_particle_step", record["ns_per_particle_step"]}, {"foreign_load_cores", child.foreign_cores},
+            {"started_on_quiet_machine", quiet}};
+  };
+  const std::vector<int> worker_counts{1, 2};
+  std::vector<std::vector<json>> machdyn_runs(worker_counts.size()), crater_runs(worker_counts.size());
+  for (int rep = 0; rep < repeat; ++rep)
+    for (std::size_t w = 0; w < worker_counts.size(); ++w) {
+      json machdyn = runMachdyn(worker_counts[w], rep);
+      json ours = runCrater(worker_counts[w], rep);
+      if (machdyn.is_null() || ours.is_null()) return 1;
+      machdyn_runs[w].push_back(std::move(machdyn));
+      crater_runs[w].push_back(std::move(ours));
+    }
+  const auto cost = [](const json& run) { return run["ns_per_particle_step"].get<double>(); };
+  const auto fastest = [&](const std::vector<json>& runs) {
+    return *std::min_element(runs.begin(), runs.end(), [&](const json& x, const json& y) { return cost(x) < cost(y); });
+  };
   json rows = json::array();
-  for (const int workers : {1, 2}) {
-    json row{{"workers", workers}};
-    {
-      const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
-      const fs::path dir = scratch / ("lammps" + std::to_string(workers));
-      fs::create_directories(dir);
-      std::vector<std::string> command;
-      if (workers > 1) command = {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(workers)};
-      for (const std::string& a : {lmp, std::string("-in"), deck, std::string("-log"), (dir / "log.lammps").string(),
-                                   std::string("-screen"), std::string("none"), std::string("-var"), std::string("dumpfinal"),
-                                   std::string("0")})
-        command.push_back(a);
-      std::cerr << "MACHDYN, " << workers << " MPI rank(s) ... " << std::flush;
-      const fs::path cwd = fs::current_path();
-      fs::current_path(dir);
-      const Child child = runChild(command, dir / "stderr.txt");
-      fs::current_path(cwd);
-      json loop = lammpsLoop(dir / "log.lammps");
-      if (child.status != 0 || loop.is_null()) {
-        std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
-        return 1;
-      }
-      loop["foreign_load_cores"] = child.foreign_cores;
-      loop["started_on_quiet_machine"] = quiet;
-      std::cerr << loop["ns_per_particle_step"].get<double>() << " ns/particle-step\n";
-      row["machdyn"] = loop;
+  for (std::size_t w = 0; w < worker_counts.size(); ++w) {
+    json row{{"workers", worker_counts[w]}, {"machdyn", fastest(machdyn_runs[w])}, {"crater", fastest(crater_runs[w])}};
+    std::vector<double> paired;
+    json machdyn_all = json::array(), crater_all = json::array();
+    for (std::size_t r = 0; r < machdyn_runs[w].size(); ++r) {
+      paired.push_back(cost(machdyn_runs[w][r]) / cost(crater_runs[w][r]));
+      machdyn_all.push_back(cost(machdyn_runs[w][r]));
+      crater_all.push_back(cost(crater_runs[w][r]));
     }
-    {
-      const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
-      const fs::path dir = scratch / ("crater" + std::to_string(workers));
-      fs::create_directories(dir);
-      std::cerr << "Crater, " << workers << " thread(s) ... " << std::flush;
-      const Child child = runChild({crater, "simulate", scene, "--set", "/output/snapshots/value=[0,8]", "--threads",
-                                    std::to_string(workers), "--out", (dir / "run").string()},
-                                   dir / "stderr.txt");
-      std::ifstream record_file(dir / "run" / "run.json");
-      if (child.status != 0 || !record_file) {
-        std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
-        return 1;
-      }
-      const json record = json::parse(record_file);
-      row["crater"] = {{"wall_time_s", record["wall_time_s"]}, {"steps", record["steps"]}, {"particles", record["particles"]},
-                       {"ns_per_particle_step", record["ns_per_particle_step"]}, {"foreign_load_cores", child.foreign_cores},
-                       {"started_on_quiet_machine", quiet}};
-      std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step\n";
-    }
-    row["machdyn_over_crater_ns_per_particle_step"] =
-        row["machdyn"]["ns_per_particle_step"].get<double>() / row["crater"]["ns_per_particle_step"].get<double>();
-    std::printf("%d worker(s): MACHDYN %.0f ns/particle-step (%ld steps, %.1f s), Crater %.0f ns/particle-step (%ld steps, %.1f s): ratio %.2f\n",
-                workers, row["machdyn"]["ns_per_particle_step"].get<double>(), row["machdyn"]["steps"].get<long>(),
-                row["machdyn"]["loop_time_s"].get<double>(), row["crater"]["ns_per_particle_step"].get<double>(),
-                row["crater"]["steps"].get<long>(), row["crater"]["wall_time_s"].get<double>(),
-                row["machdyn_over_crater_ns_per_particle_step"].get<double>());
+    std::sort(paired.begin(), paired.end());
+    const std::size_t m = paired.size();
+    row["machdyn_ns_per_particle_step_all_runs"] = machdyn_all;
+    row["crater_ns_per_particle_step_all_runs"] = crater_all;
+    row["machdyn_over_crater_ns_per_particle_step"] = cost(row["machdyn"]) / cost(row["crater"]);
+    row["paired_ratios_sorted"] = paired;
+    row["paired_ratio_median"] = m % 2 == 1 ? paired[m / 2] : 0.5 * (paired[m / 2 - 1] + paired[m / 2]);
+    std::printf("%d worker(s): MACHDYN %.0f ns/particle-step (%ld steps, %.1f s), Crater %.0f ns/particle-step (%ld steps, %.1f s): "
+                "ratio %.2f (fastest of %zu each; median of the back-to-back pairs %.2f)\n",
+                worker_counts[w], cost(row["machdyn"]), row["machdyn"]["steps"].get<long>(),
+                row["machdyn"]["loop_time_s"].get<double>(), cost(row["crater"]), row["crater"]["steps"].get<long>(),
+                row["crater"]["wall_time_s"].get<double>(), row["machdyn_over_crater_ns_per_particle_step"].get<double>(), m,
+                row["paired_ratio_median"].get<double>());
     rows.push_back(row);
   }
   fs::remove_all(scratch);
   const json report{{"schema", "crater-bench-machdyn/1"}, {"crater_revision", crater::kRevision}, {"date_utc", nowUtc()},
                     {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
                     {"lammps", lmp}, {"deck", deck}, {"scene", scene},
-                    {"protocol", "back to back, each after the machine was idle; LAMMPS: Loop time / (steps x atoms); Crater: "
-                                 "stepping wall time / (steps x particles); the codes' time-step rules differ, so compare ns "
-                                 "per particle-step"},
+                    {"protocol", "`repeat` rounds of MACHDYN then Crater back to back at 1 and at 2 workers, each run after the "
+                                 "machine was idle; each code's fastest run reported (all listed), and the ratio of each "
+                                 "back-to-back pair; LAMMPS: Loop time / (steps x atoms); Crater: wall time (setup "
+                                 "included) / (steps x particles); the codes' time-step rules differ, so compare ns per "
+                                 "particle-step"},
+                    {"repeat", repeat},
                     {"rows", rows}};
   fs::create_directories(fs::path(out).parent_path());
   crater::writeFileAtomic(out, report.dump(2) + "\n");
@@ -241,11 +272,11 @@ int main(int argc, char** argv) {
   std::string machdyn_out = std::string(CRATER_SOURCE_DIR) + "/results/bench/machdyn.json";
   app.add_option("--versus-machdyn", lmp,
                  "instead of the sweep: run LAMMPS MACHDYN (this lmp binary, built by bench/machdyn/build_lammps.sh) and "
-                 "Crater back to back on the paper scene, 1 and 2 workers, and print the ratio of ns per particle-step");
+                 "Crater back to back on the paper scene, 1 and 2 workers, --repeat rounds, and print the ratio of ns per particle-step");
   app.add_option("--deck", deck, "MACHDYN input deck")->capture_default_str();
   app.add_option("--machdyn-out", machdyn_out, "where the side-by-side JSON goes")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  if (!lmp.empty()) return versusMachdyn(lmp, crater, scene, deck, quiet_s, patience_s, machdyn_out);
+  if (!lmp.empty()) return versusMachdyn(lmp, crater, scene, deck, quiet_s, patience_s, repeat, machdyn_out);
 
   struct Case {
     double spacing_mm, end_us;

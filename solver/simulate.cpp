@@ -15,6 +15,7 @@
 #include "crater/errors.hpp"
 #include "crater/version.hpp"
 #include "solver/effects/core_fields.hpp"
+#include "solver/hydro/flush_subnormals.hpp"
 #include "solver/hydro/simulation.hpp"
 #include "solver/io/snapshot_writer.hpp"
 #include "solver/metrics/impact_metrics.hpp"
@@ -90,6 +91,7 @@ RunResult simulate(const Scene& scene, const std::filesystem::path& out_dir, con
   std::filesystem::create_directories(out_dir);
   const int threads = options.threads > 0 ? options.threads : omp_get_num_procs();
   omp_set_num_threads(threads);
+  const FlushSubnormals flush(threads);  // the precursor ahead of the wave front (flush_subnormals.hpp)
 
   RunResult result;
   nlohmann::json& record = result.record;
