@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -79,8 +80,9 @@ Child runChild(const std::vector<std::string>& argv, const fs::path& log) {
   const auto start = std::chrono::steady_clock::now();
   pid_t pid = 0;
   Child child;
-  if (posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ) != 0) {
+  if (const int error = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ); error != 0) {
     posix_spawn_file_actions_destroy(&actions);
+    std::cerr << "cannot start " << args[0] << ": " << std::strerror(error) << "\n";
     return child;
   }
   posix_spawn_file_actions_destroy(&actions);
@@ -135,13 +137,16 @@ std::string nowUtc() {
 int versusMachdyn(const std::string& lmp, const std::string& crater, const std::string& scene, const std::string& deck,
                   double quiet_s, double patience_s, int repeat, const std::string& out) {
   const fs::path scratch = fs::temp_directory_path() / ("crater-machdyn-" + std::to_string(getpid()));
+  // Each LAMMPS run starts in its own folder, so a relative path to lmp (as in README) is made
+  // absolute first.
+  const std::string lmp_path = fs::absolute(lmp).string();
   const auto runMachdyn = [&](int workers, int rep) -> json {
     const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
     const fs::path dir = scratch / ("lammps" + std::to_string(workers) + "-" + std::to_string(rep));
     fs::create_directories(dir);
     std::vector<std::string> command;
     if (workers > 1) command = {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(workers)};
-    for (const std::string& a : {lmp, std::string("-in"), deck, std::string("-log"), (dir / "log.lammps").string(),
+    for (const std::string& a : {lmp_path, std::string("-in"), fs::absolute(deck).string(), std::string("-log"), (dir / "log.lammps").string(),
                                  std::string("-screen"), std::string("none"), std::string("-var"), std::string("dumpfinal"),
                                  std::string("0")})
       command.push_back(a);
@@ -221,7 +226,7 @@ int versusMachdyn(const std::string& lmp, const std::string& crater, const std::
   fs::remove_all(scratch);
   const json report{{"schema", "crater-bench-machdyn/1"}, {"crater_revision", crater::kRevision}, {"date_utc", nowUtc()},
                     {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
-                    {"lammps", lmp}, {"deck", deck}, {"scene", scene},
+                    {"lammps", lmp_path}, {"deck", fs::absolute(deck).string()}, {"scene", scene},
                     {"protocol", "`repeat` rounds of MACHDYN then Crater back to back at 1 and at 2 workers, each run after the "
                                  "machine was idle; each code's fastest run reported (all listed), and the ratio of each "
                                  "back-to-back pair; LAMMPS: Loop time / (steps x atoms); Crater: wall time (setup "
