@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
   std::string scene = std::string(CRATER_SOURCE_DIR) + "/designs/scenes/sphere-plate.json";
   std::string crater = CRATER_BINARY;
   std::string spacings_text = "0.2,0.1,0.05,0.025", threads_text = "1,2";
-  double window_us = 1.0;
+  double window_us = 0.5;  // README's table; 286k particles on 1 thread take about 150 s a run
   bool full = true;
   double quiet_s = 3, patience_s = 600;
   int repeat = 3;
