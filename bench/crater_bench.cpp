@@ -16,7 +16,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -96,6 +95,18 @@ Child runChild(const std::vector<std::string>& argv, const fs::path& log) {
   return child;
 }
 
+// A `crater simulate` child (its stderr to dir/stderr.txt, --out dir/run): its run.json, or null
+// (and a line on stderr) when the process failed or wrote no record.
+json runSimulate(const std::vector<std::string>& command, const fs::path& dir, Child& child) {
+  child = runChild(command, dir / "stderr.txt");
+  std::ifstream record_file(dir / "run" / "run.json");
+  if (child.status != 0 || !record_file) {
+    std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
+    return nullptr;
+  }
+  return json::parse(record_file);
+}
+
 std::string formatNumber(double value) {
   std::ostringstream out;
   out << value;
@@ -137,16 +148,16 @@ std::string nowUtc() {
 int versusMachdyn(const std::string& lmp, const std::string& crater, const std::string& scene, const std::string& deck,
                   double quiet_s, double patience_s, int repeat, const std::string& out) {
   const fs::path scratch = fs::temp_directory_path() / ("crater-machdyn-" + std::to_string(getpid()));
-  // Each LAMMPS run starts in its own folder, so a relative path to lmp (as in README) is made
-  // absolute first.
-  const std::string lmp_path = fs::absolute(lmp).string();
+  // Each LAMMPS run starts in its own folder, so relative paths (README's ../lammps-machdyn) are
+  // made absolute first.
+  const std::string lmp_path = fs::absolute(lmp).string(), deck_path = fs::absolute(deck).string();
   const auto runMachdyn = [&](int workers, int rep) -> json {
     const bool quiet = quiet_s <= 0 || waitQuiet(quiet_s, patience_s);
     const fs::path dir = scratch / ("lammps" + std::to_string(workers) + "-" + std::to_string(rep));
     fs::create_directories(dir);
     std::vector<std::string> command;
     if (workers > 1) command = {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(workers)};
-    for (const std::string& a : {lmp_path, std::string("-in"), fs::absolute(deck).string(), std::string("-log"), (dir / "log.lammps").string(),
+    for (const std::string& a : {lmp_path, std::string("-in"), deck_path, std::string("-log"), (dir / "log.lammps").string(),
                                  std::string("-screen"), std::string("none"), std::string("-var"), std::string("dumpfinal"),
                                  std::string("0")})
       command.push_back(a);
@@ -170,15 +181,11 @@ int versusMachdyn(const std::string& lmp, const std::string& crater, const std::
     const fs::path dir = scratch / ("crater" + std::to_string(workers) + "-" + std::to_string(rep));
     fs::create_directories(dir);
     std::cerr << "[round " << rep + 1 << "/" << repeat << "] Crater, " << workers << " thread(s) ... " << std::flush;
-    const Child child = runChild({crater, "simulate", scene, "--set", "/output/snapshots/value=[0,8]", "--threads",
-                                  std::to_string(workers), "--out", (dir / "run").string()},
-                                 dir / "stderr.txt");
-    std::ifstream record_file(dir / "run" / "run.json");
-    if (child.status != 0 || !record_file) {
-      std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
-      return nullptr;
-    }
-    const json record = json::parse(record_file);
+    Child child;
+    const json record = runSimulate({crater, "simulate", scene, "--set", "/output/snapshots/value=[0,8]", "--threads",
+                                     std::to_string(workers), "--out", (dir / "run").string()},
+                                    dir, child);
+    if (record.is_null()) return nullptr;
     std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step\n";
     return {{"wall_time_s", record["wall_time_s"]}, {"steps", record["steps"]}, {"particles", record["particles"]},
             {"ns_per_particle_step", record["ns_per_particle_step"]}, {"foreign_load_cores", child.foreign_cores},
@@ -189,8 +196,9 @@ int versusMachdyn(const std::string& lmp, const std::string& crater, const std::
   for (int rep = 0; rep < repeat; ++rep)
     for (std::size_t w = 0; w < worker_counts.size(); ++w) {
       json machdyn = runMachdyn(worker_counts[w], rep);
+      if (machdyn.is_null()) return 1;  // the scratch folder stays, for the stderr.txt named above
       json ours = runCrater(worker_counts[w], rep);
-      if (machdyn.is_null() || ours.is_null()) return 1;
+      if (ours.is_null()) return 1;
       machdyn_runs[w].push_back(std::move(machdyn));
       crater_runs[w].push_back(std::move(ours));
     }
@@ -226,7 +234,7 @@ int versusMachdyn(const std::string& lmp, const std::string& crater, const std::
   fs::remove_all(scratch);
   const json report{{"schema", "crater-bench-machdyn/1"}, {"crater_revision", crater::kRevision}, {"date_utc", nowUtc()},
                     {"machine", {{"cpu_model", cpuModel()}, {"logical_cpus", std::thread::hardware_concurrency()}}},
-                    {"lammps", lmp_path}, {"deck", fs::absolute(deck).string()}, {"scene", scene},
+                    {"lammps", lmp_path}, {"deck", deck_path}, {"scene", scene},
                     {"protocol", "`repeat` rounds of MACHDYN then Crater back to back at 1 and at 2 workers, each run after the "
                                  "machine was idle; each code's fastest run reported (all listed), and the ratio of each "
                                  "back-to-back pair; LAMMPS: Loop time / (steps x atoms); Crater: wall time (setup "
@@ -316,18 +324,16 @@ int main(int argc, char** argv) {
               << "] d = " << bench_case.spacing_mm << " mm, "
               << bench_case.end_us << " us, " << bench_case.threads << " thread(s)" << (quiet ? "" : " (machine busy)") << " ... "
               << std::flush;
-    const Child child = runChild(command, dir / "stderr.txt");
+    Child child;
+    const json record = runSimulate(command, dir, child);
     json entry{{"kind", bench_case.kind}, {"spacing_mm", bench_case.spacing_mm}, {"end_time_us", bench_case.end_us},
                {"threads", bench_case.threads}, {"process_wall_s", child.wall_s}, {"process_cpu_s", child.cpu_s},
                {"peak_rss_kib", child.max_rss_kib}, {"foreign_load_cores", child.foreign_cores},
                {"started_on_quiet_machine", quiet}};
-    std::ifstream record_file(dir / "run" / "run.json");
-    if (child.status != 0 || !record_file) {
+    if (record.is_null()) {
       entry["status"] = "failed";
-      std::cerr << "failed (see " << (dir / "stderr.txt").string() << ")\n";
       return entry;
     }
-    const json record = json::parse(record_file);
     const double particles = record["particles"]["total"].get<double>();
     double stage_total = 0;
     for (const auto& [stage, seconds] : record["stage_times_s"].items()) stage_total += seconds.get<double>();
@@ -340,8 +346,7 @@ int main(int argc, char** argv) {
                   {"bytes_per_particle_store", record["bytes_per_particle"]},
                   {"peak_rss_bytes_per_particle", 1024.0 * static_cast<double>(child.max_rss_kib) / particles},
                   {"stage_times_s", record["stage_times_s"]}, {"stage_shares", shares},
-                  {"metrics", record["metrics"]}, {"step_wall_s", record["step_wall_s"]},
-                  {"setup_wall_s", record["setup_wall_s"]}});
+                  {"metrics", record["metrics"]}, {"step_wall_s", record["step_wall_s"]}});
     std::cerr << record["ns_per_particle_step"].get<double>() << " ns/particle-step, " << record["wall_time_s"].get<double>()
               << " s\n";
     return entry;
@@ -367,8 +372,7 @@ int main(int argc, char** argv) {
     std::vector<std::vector<double>> step_times;  // per run, each step's wall time
     for (json& entry : runs[c]) {
       step_times.push_back(entry["step_wall_s"].get<std::vector<double>>());
-      entry.erase("step_wall_s");
-      entry.erase("setup_wall_s");
+      entry.erase("step_wall_s");  // used here only; the JSON keeps the estimate
       samples.push_back(entry["ns_per_particle_step"]);
       if (best.is_null() || entry["wall_time_s"].get<double>() < best["wall_time_s"].get<double>()) best = entry;
     }
@@ -386,7 +390,8 @@ int main(int argc, char** argv) {
     best["ns_per_particle_step_block_minima"] = particle_steps > 0 ? 1e9 * minima.seconds / particle_steps : 0.0;
     results.push_back(best);
   }
-  fs::remove_all(scratch);
+  // A failed case's stderr.txt, named on stderr, stays for diagnosis.
+  if (std::find(failed.begin(), failed.end(), true) == failed.end()) fs::remove_all(scratch);
 
   // Derived: thread speed-up per size, and how flat the cost per particle-step is over sizes.
   // Each figure twice: from the fastest whole run, and from each block's fastest run (block_minima).
@@ -422,7 +427,7 @@ int main(int argc, char** argv) {
                     {"protocol", "each case `repeat` `crater simulate` processes, round-robin over the cases, the fastest reported (all in "
                                  "ns_per_particle_step_all_runs); window cases simulate the first window_us of the "
                                  "impact at every size, paper cases the whole 8 us at d = 0.1 mm; ns_per_particle_step = "
-                                 "stepping wall time / (particles x steps); ns_per_particle_step_block_minima = the stepping "
+                                 "the run's whole wall time (setup included) / (particles x steps); ns_per_particle_step_block_minima = the stepping "
                                  "time summed over blocks of consecutive steps (at least block_s each), each block's "
                                  "fastest run (runs are bit-identical, so a block is the same work in each), / (particles x "
                                  "steps): the same estimator at every size, where the fastest whole run favours cases "

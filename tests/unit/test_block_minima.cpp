@@ -2,6 +2,9 @@
 // crater_bench's block-minima estimator (bench/block_minima.hpp).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "bench/block_minima.hpp"
 
 using crater::bench::blockMinima;
@@ -36,4 +39,29 @@ TEST_CASE("block minima of no runs or no steps is zero", "[bench]") {
   const auto empty = blockMinima({{}, {}}, 0.1);
   CHECK(empty.seconds == 0.0);
   CHECK(empty.blocks == 0);
+}
+
+TEST_CASE("block minima lies between the per-step minima and the fastest whole run", "[bench]") {
+  // Seeded pseudo-random step times (a linear congruential sequence: same numbers on every machine).
+  std::uint64_t state = 12345;
+  const auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return 0.001 + 0.02 * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<std::vector<double>> runs(3, std::vector<double>(50));
+    for (auto& run : runs)
+      for (double& t : run) t = next();
+    double per_step = 0, fastest_run = 1e300;
+    for (std::size_t k = 0; k < 50; ++k) per_step += std::min({runs[0][k], runs[1][k], runs[2][k]});
+    for (const auto& run : runs) {
+      double total = 0;
+      for (const double t : run) total += t;
+      fastest_run = std::min(fastest_run, total);
+    }
+    const auto minima = blockMinima(runs, 0.05);
+    CHECK(minima.seconds >= per_step - 1e-12);
+    CHECK(minima.seconds <= fastest_run + 1e-12);
+    CHECK(minima.blocks > 1);
+  }
 }
